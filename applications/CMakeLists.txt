@@ -1,0 +1,3 @@
+add_subdirectory(solvers/spherule)
+add_subdirectory(utilities/spheruleParticles)
+add_subdirectory(utilities/spheruleDict)

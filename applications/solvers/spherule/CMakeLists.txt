@@ -1,0 +1,2 @@
+add_executable(spherule spherule.cpp)
+target_link_libraries(spherule PRIVATE spherule_physics spherule_functionObjects)

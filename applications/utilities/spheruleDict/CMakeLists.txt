@@ -1,0 +1,2 @@
+add_executable(spheruleDict spheruleDict.cpp)
+target_link_libraries(spheruleDict PRIVATE spherule_io)

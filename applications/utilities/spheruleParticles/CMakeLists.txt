@@ -1,0 +1,2 @@
+add_executable(spheruleParticles spheruleParticles.cpp)
+target_link_libraries(spheruleParticles PRIVATE spherule_particles spherule_kernels MuParser::MuParser)

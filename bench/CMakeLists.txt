@@ -1,0 +1,2 @@
+# Benchmarks: never fail the build.
+add_subdirectory(neighbours)

@@ -1,0 +1,10 @@
+# One target per concern; dependencies point down only (ARCHITECTURE.md).
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(kernels)
+add_subdirectory(particles)
+add_subdirectory(neighbours)
+add_subdirectory(operators)
+add_subdirectory(linearSolvers)
+add_subdirectory(physics)
+add_subdirectory(functionObjects)

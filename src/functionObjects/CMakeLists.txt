@@ -1,0 +1,4 @@
+add_library(spherule_functionObjects
+    FunctionObject.cpp
+)
+target_link_libraries(spherule_functionObjects PUBLIC spherule_particles spherule_neighbours spherule_io)

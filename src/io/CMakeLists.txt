@@ -1,0 +1,14 @@
+add_library(spherule_io
+    Dimensions.cpp
+    Dictionary.cpp
+    DictionaryParser.cpp
+    DictionaryEditor.cpp
+    PointTable.cpp
+    VtkIO.cpp
+    DatWriter.cpp
+    Time.cpp
+    Arguments.cpp
+)
+target_link_libraries(spherule_io
+    PUBLIC spherule_core
+    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML ZLIB::ZLIB)

@@ -1,0 +1,6 @@
+add_library(spherule_linearSolvers
+    LinearSolver.cpp
+)
+target_link_libraries(spherule_linearSolvers
+    PUBLIC spherule_io
+    PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK)

@@ -1,0 +1,4 @@
+add_library(spherule_operators
+    FreeSurface.cpp
+)
+target_link_libraries(spherule_operators PUBLIC spherule_neighbours spherule_particles)

@@ -1,0 +1,1 @@
+# Validation tests: the real applications on real case folders (label validation).
