@@ -1,2 +1,3 @@
 # Benchmarks: never fail the build.
 add_subdirectory(neighbours)
+add_subdirectory(linearSolvers)

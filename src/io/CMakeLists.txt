@@ -7,6 +7,7 @@ add_library(spherule_io
     VtkIO.cpp
     DatWriter.cpp
     Time.cpp
+    TimeControls.cpp
     Arguments.cpp
 )
 target_link_libraries(spherule_io

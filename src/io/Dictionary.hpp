@@ -88,10 +88,20 @@ public:
     // Whole dictionary, macros and includes expanded, in OpenFOAM layout.
     std::string expanded() const;
 
+    // The value of `key` as written, macros expanded, on one line: `[1 -3 0 0 0 0 0] 1100`,
+    // `(0 0 -9.81)`, `3 (4 5 6)`, `"300 + 50*x"` (what `spheruleDict -entry` prints).
+    std::string valueString(const std::string& key) const;
+
     struct Impl;
+    // The parsed representation, shared with the parser and DictionaryEditor only.
+    Impl& impl();
+    const Impl& impl() const;
 
 private:
     std::unique_ptr<Impl> impl_;
 };
+
+// Value tokens as written, space-separated, no padding inside brackets, strings quoted.
+std::string tokensToString(const std::vector<Token>& tokens);
 
 }  // namespace spherule

@@ -22,6 +22,8 @@ public:
     double support() const { return supportFactor_ * h_; }   // radius of support
     double W(double r) const;
     double dWdr(double r) const;  // <= 0 for r > 0
+    // W(r) and dW/dr(r) in one call, for the neighbour-list hot loop.
+    void evaluate(double r, double& w, double& dwdr) const;
     double W0() const { return W(0.0); }
 
 private:

@@ -1,5 +1,8 @@
 add_library(spherule_linearSolvers
     LinearSolver.cpp
+    LinearSolverSettings.cpp
+    IterativeSolver.cpp
+    DirectSolvers.cpp
 )
 target_link_libraries(spherule_linearSolvers
     PUBLIC spherule_io

@@ -1,1 +1,185 @@
-// placeholder: to be implemented
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <cstdio>
+#include <ctime>
+#include "core/Error.hpp"
+static double cpuNow(){timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID,&t); return t.tv_sec+1e-9*t.tv_nsec;}
+#include "neighbours/NeighbourList.hpp"
+
+namespace spherule {
+
+namespace {
+
+// The distinct cells adjacent to cell i along one axis (itself included): 1 to 3 of them.
+// Wrapped on periodic axes; a period of one or two cells must not list a cell twice.
+int adjacentCells(int i, int cells, bool periodic, std::array<int, 3>& out) {
+    int count = 0;
+    for (int offset = -1; offset <= 1; ++offset) {
+        int j = i + offset;
+        if (periodic) {
+            j = (j + cells) % cells;
+        } else if (j < 0 || j >= cells) {
+            continue;
+        }
+        bool seen = false;
+        for (int k = 0; k < count; ++k) seen = seen || out[k] == j;
+        if (!seen) out[count++] = j;
+    }
+    return count;
+}
+
+// Calls visit(cell) for the cells adjacent to `cell` (itself included, 3^Dim at most), in
+// increasing linear index: on a particle set in cell order (CellList::cellOrder) the
+// neighbours of a row then come out sorted by index, and the row needs no sort.
+template <int Dim, class Visit>
+void forEachAdjacentCell(const CellList<Dim>& cellList, int cell, Visit&& visit) {
+    std::array<int, Dim> index{};
+    int rest = cell;
+    for (int d = 0; d < Dim; ++d) {
+        index[d] = rest % cellList.cells[d];
+        rest /= cellList.cells[d];
+    }
+    std::array<std::array<int, 3>, Dim> adjacent{};
+    std::array<int, Dim> count{};
+    for (int d = 0; d < Dim; ++d) {
+        count[d] = adjacentCells(index[d], cellList.cells[d], cellList.periodic[d], adjacent[d]);
+        std::sort(adjacent[d].begin(), adjacent[d].begin() + count[d]);  // wrapped cells come first
+    }
+    if constexpr (Dim == 2) {
+        for (int j = 0; j < count[1]; ++j)
+            for (int i = 0; i < count[0]; ++i) visit(cellList.linearIndex({adjacent[0][i], adjacent[1][j]}));
+    } else {
+        for (int k = 0; k < count[2]; ++k)
+            for (int j = 0; j < count[1]; ++j)
+                for (int i = 0; i < count[0]; ++i)
+                    visit(cellList.linearIndex({adjacent[0][i], adjacent[1][j], adjacent[2][k]}));
+    }
+}
+
+// The smallest t with sqrt(t) >= support, so that the test r^2 < t is exactly r < support
+// (sqrt is correctly rounded and monotone; support^2 alone may admit r == support).
+double squaredCutoff(double support) {
+    double t = support * support;
+    while (std::sqrt(t) < support) t = std::nextafter(t, 2 * t + 1);
+    while (std::sqrt(std::nextafter(t, 0.0)) >= support) t = std::nextafter(t, 0.0);
+    return t;
+}
+
+}  // namespace
+
+template <int Dim>
+void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>& kernel,
+                               const DomainBox<Dim>& domain, double eta2) {
+    const double support = kernel.support();
+    const double support2 = squaredCutoff(support);
+    // Minimum image finds one image per pair: a period shorter than two support radii would
+    // need several images of the same neighbour.
+    for (int d = 0; d < Dim; ++d) {
+        if (domain.periodic[d] && domain.max[d] - domain.min[d] < 2 * support)
+            throw Error("neighbour list: periodic length " + std::to_string(domain.max[d] - domain.min[d]) +
+                        " along axis " + std::to_string(d) + " is shorter than twice the kernel support radius (" +
+                        std::to_string(2 * support) + ")");
+    }
+    if (!(eta2 >= 0)) throw Error("neighbour list: eta^2 must be non-negative");
+
+    double T0 = cpuNow();
+    cellList.build(x, support, domain);
+    double T1 = cpuNow();
+    const int n = static_cast<int>(x.size());
+    const int numCells = static_cast<int>(cellList.numCells());
+    const std::vector<int>& cellStart = cellList.cellStart;
+    const std::vector<int>& sorted = cellList.particleInCell;
+
+    sortedX_.resize(n);
+    rowCount_.resize(n);
+    offset.resize(static_cast<std::size_t>(n) + 1);
+
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n; ++k) sortedX_[k] = x[sorted[k]];
+
+    double T2 = cpuNow();
+    // Pass 1: count the neighbours of every particle, walking cells for locality.
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int cell = 0; cell < numCells; ++cell) {
+        for (int ka = cellStart[cell]; ka < cellStart[cell + 1]; ++ka) {
+            const Vec<Dim> xa = sortedX_[ka];
+            int count = 0;
+            forEachAdjacentCell<Dim>(cellList, cell, [&](int other) {
+                for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
+                    if (kb == ka) continue;
+                    if (domain.separation(xa, sortedX_[kb]).squaredNorm() < support2) ++count;
+                }
+            });
+            rowCount_[sorted[ka]] = count;
+        }
+    }
+
+    double T3 = cpuNow();
+    offset[0] = 0;
+    for (int a = 0; a < n; ++a) offset[a + 1] = offset[a] + rowCount_[a];
+    const std::size_t total = static_cast<std::size_t>(offset[n]);
+    neighbour.resize(total);
+    rab.resize(total);
+    r.resize(total);
+    W.resize(total);
+    gradW.resize(total);
+    F.resize(total);
+
+    double T4 = cpuNow();
+    // Pass 2: fill each row (written by one thread only) sorted by neighbour index, so the
+    // output does not depend on the cell layout, and cache the pair terms (SPEC.md section 0).
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int cell = 0; cell < numCells; ++cell) {
+        for (int ka = cellStart[cell]; ka < cellStart[cell + 1]; ++ka) {
+            const int a = sorted[ka];
+            const Vec<Dim> xa = sortedX_[ka];
+            const std::int64_t begin = offset[a], end = offset[a + 1];
+            std::int64_t slot = begin;
+            forEachAdjacentCell<Dim>(cellList, cell, [&](int other) {
+                for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
+                    if (kb == ka) continue;
+                    const Vec<Dim> d = domain.separation(xa, sortedX_[kb]);
+                    if (d.squaredNorm() < support2) {
+                        neighbour[slot] = sorted[kb];
+                        rab[slot] = d;
+                        ++slot;
+                    }
+                }
+            });
+            // Already sorted when the particles are in cell order; otherwise sort and redo
+            // r_ab (bit-identical: the same separation of the same two positions).
+            if (!std::is_sorted(neighbour.begin() + begin, neighbour.begin() + end)) {
+                std::sort(neighbour.begin() + begin, neighbour.begin() + end);
+                for (std::int64_t p = begin; p < end; ++p) rab[p] = domain.separation(xa, x[neighbour[p]]);
+            }
+            for (std::int64_t p = begin; p < end; ++p) {
+                const double dist = rab[p].norm();
+                double w = 0, dW = 0;
+                kernel.evaluate(dist, w, dW);
+                r[p] = dist;
+                W[p] = w;
+                // a != b pairs may still coincide: the gradient of a radial kernel vanishes there.
+                gradW[p] = dist > 0 ? Vec<Dim>(rab[p] * (dW / dist)) : Vec<Dim>::Zero();
+                const double denominator = dist * dist + eta2;
+                F[p] = denominator > 0 ? dist * dW / denominator : 0.0;
+            }
+        }
+    }
+    double T5 = cpuNow();
+    std::fprintf(stderr, "cells %.3f sortX %.3f pass1 %.3f prefix %.3f pass2 %.3f\n", T1-T0, T2-T1, T3-T2, T4-T3, T5-T4);
+}
+
+template <int Dim>
+std::size_t NeighbourList<Dim>::memoryBytes() const {
+    return offset.capacity() * sizeof(std::int64_t) + neighbour.capacity() * sizeof(int) +
+           (rab.capacity() + gradW.capacity() + sortedX_.capacity()) * sizeof(Vec<Dim>) +
+           (r.capacity() + W.capacity() + F.capacity()) * sizeof(double) + rowCount_.capacity() * sizeof(int) +
+           cellList.memoryBytes();
+}
+
+template class NeighbourList<2>;
+template class NeighbourList<3>;
+
+}  // namespace spherule

@@ -2,6 +2,7 @@
 // Cell list (counting sort) and CSR neighbour lists with cached pair terms, computed once
 // per neighbour update and reused by every operator (ARCHITECTURE.md).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,37 @@ struct DomainBox {
     void wrap(Vec<Dim>& x) const;  // bring x into [min, max) on periodic axes
 };
 
+// Defined here so that the pair search inlines them.
+template <int Dim>
+inline bool DomainBox<Dim>::anyPeriodic() const {
+    for (bool p : periodic)
+        if (p) return true;
+    return false;
+}
+
+template <int Dim>
+inline Vec<Dim> DomainBox<Dim>::separation(const Vec<Dim>& a, const Vec<Dim>& b) const {
+    Vec<Dim> d = a - b;
+    for (int k = 0; k < Dim; ++k) {
+        if (!periodic[k]) continue;
+        const double length = max[k] - min[k];
+        d[k] -= length * std::nearbyint(d[k] / length);  // exact no-op when |d| < length/2
+    }
+    return d;
+}
+
+template <int Dim>
+inline void DomainBox<Dim>::wrap(Vec<Dim>& x) const {
+    for (int k = 0; k < Dim; ++k) {
+        if (!periodic[k]) continue;
+        const double length = max[k] - min[k];
+        if (x[k] >= min[k] && x[k] < max[k]) continue;
+        x[k] -= length * std::floor((x[k] - min[k]) / length);
+        if (x[k] >= max[k]) x[k] -= length;  // round-off just below min lands on max
+        if (x[k] < min[k]) x[k] = min[k];
+    }
+}
+
 template <int Dim>
 class CellList {
 public:
@@ -30,10 +62,18 @@ public:
     // Particle order that walks cells in sequence, for ParticleSet::reorder (new -> old).
     std::vector<Index> cellOrder() const;
 
+    // Cell (i_0, .., i_{Dim-1}) of the position x (periodic axes wrapped).
+    std::array<int, Dim> cellIndex(const Vec<Dim>& x) const;
+    int linearIndex(const std::array<int, Dim>& i) const;  // axis 0 fastest
+    std::size_t numCells() const { return cellStart.empty() ? 0 : cellStart.size() - 1; }
+    std::size_t memoryBytes() const;
+
     // Internal layout, exposed for NeighbourList.
     std::array<int, Dim> cells{};
     Vec<Dim> origin = Vec<Dim>::Zero();
-    double cellSize = 0;
+    double cellSize = 0;                      // requested minimum cell side
+    Vec<Dim> cellWidth = Vec<Dim>::Zero();    // actual side per axis (>= cellSize)
+    std::array<bool, Dim> periodic{};
     std::vector<int> cellStart;      // size numCells + 1
     std::vector<int> particleInCell; // particles sorted by cell
     std::vector<int> cellOfParticle;
@@ -63,8 +103,14 @@ public:
     std::vector<double> F;        // r_ab . grad_a W_ab / (r^2 + eta^2)  (<= 0)
 
     CellList<Dim> cellList;
+
+private:
+    std::vector<int> rowCount_;        // pass 1 result, per particle
+    std::vector<Vec<Dim>> sortedX_;    // positions in cell order, for locality of the search
 };
 
+extern template class CellList<2>;
+extern template class CellList<3>;
 extern template class NeighbourList<2>;
 extern template class NeighbourList<3>;
 

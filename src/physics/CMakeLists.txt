@@ -1,4 +1,7 @@
 add_library(spherule_physics
-    PhysicsModule.cpp
+    CaseSettings.cpp
+    Simulation.cpp
+    Modules.cpp
+    StateIO.cpp
 )
 target_link_libraries(spherule_physics PUBLIC spherule_operators spherule_linearSolvers spherule_io)

@@ -1,2 +1,2 @@
-add_executable(spheruleParticles spheruleParticles.cpp)
-target_link_libraries(spheruleParticles PRIVATE spherule_particles spherule_kernels MuParser::MuParser)
+add_executable(spheruleParticles spheruleParticles.cpp ParticleGenerator.cpp)
+target_link_libraries(spheruleParticles PRIVATE spherule_physics MuParser::MuParser)

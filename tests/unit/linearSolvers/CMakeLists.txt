@@ -1,1 +1,3 @@
 # unit tests: linearSolvers
+spherule_unit_test(test_linearSolvers testLinearSolvers.cpp testLinearSolverSettings.cpp)
+target_link_libraries(test_linearSolvers PRIVATE spherule_linearSolvers)

@@ -1,0 +1,262 @@
+#include "SolverLoop.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "kernels/LatticeSums.hpp"
+#include "physics/Modules.hpp"
+
+namespace spherule {
+
+namespace {
+std::string fmt(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s << std::setprecision(precision) << v;
+    return s.str();
+}
+
+std::string onOff(const ModelSwitch& s) { return s.on ? "on" : "off"; }
+}  // namespace
+
+template <int Dim>
+SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsProperties& physics, Log& log)
+    : caseDir_(caseDir), log_(log)
+{
+    // Read and check every input before anything is written.
+    controlDict_ = readCaseDictionary(caseDir, "system/controlDict");
+    TimeControls controls = readTimeControls(controlDict_);
+    const SphSchemes schemes = readSphSchemes(caseDir);
+    controls.maxGrowth = schemes.timeStep.maxGrowth;
+    time_ = std::make_unique<Time>(controls);
+    const DomainSettings domain = readDomain(caseDir);
+    readDensities(caseDir);  // checked here too: the particle file holds the densities
+
+    const auto start = time_->startDirectory(caseDir);
+    if (!start)
+        throw Error(SourceLocation{"system/controlDict", 0, 0}, "startFrom",
+                    "no time directory to start from (run spheruleParticles first to write 0/particles.vtu)");
+    const std::string startName = start->path.filename().string();
+    const double dx = readSpacing(caseDir, startName);
+
+    sim_ = std::make_unique<Simulation<Dim>>(caseDir, physics, schemes, dx, log);
+    sim_->registerStandardFields();
+    modules_ = createModules(*sim_);
+    for (auto& m : modules_) m->registerFields(*sim_);
+    const TimeState state = readState(*sim_, startName);
+    if (state.timeIndex > 0) time_->restore(state.time, state.timeIndex, state.deltaT, state.deltaT0);
+    sim_->domain = makeDomainBox<Dim>(domain, sim_->particles.positions(), sim_->kernel.support());
+    for (auto& m : modules_) moving_ = moving_ || m->movesParticles();
+    sim_->updateNeighbours();
+    for (auto& m : modules_) m->initialise(*sim_);
+
+    functionObjects_ = createFunctionObjects<Dim>(controlDict_, caseDir / "postProcessing", startName,
+                                                  sim_->particles);
+    series_ = std::make_unique<PvdSeries>(seriesFile(caseDir));
+    series_->load(time_->value());
+}
+
+template <int Dim>
+SolverLoop<Dim>::~SolverLoop() = default;
+
+template <int Dim>
+void SolverLoop<Dim>::printSettings() const
+{
+    const Simulation<Dim>& s = *sim_;
+    const PhysicsProperties& p = s.physics;
+    std::ostringstream o;
+    o << "Resolved settings (defaults included; derived values marked =)\n";
+    o << "  case                 " << std::filesystem::absolute(caseDir_).lexically_normal().string() << '\n';
+    o << "  dimension            " << Dim << '\n';
+    o << "  heatTransfer         " << onOff(p.heatTransfer) << '\n';
+    o << "  phaseChange          " << onOff(p.phaseChange) << '\n';
+    o << "  flow                 " << onOff(p.flow) << '\n';
+    o << "  surfaceTension       " << onOff(p.surfaceTension) << '\n';
+    o << "  gravity              " << onOff(p.gravity) << '\n';
+    o << "  particles          = " << s.particles.size() << '\n';
+    o << "  spacing (dx)         " << fmt(s.dx) << " m\n";
+    o << "  kernel               " << kernelName(s.schemes.kernel) << '\n';
+    o << "  hByDx                " << fmt(s.schemes.hByDx) << '\n';
+    o << "  h                  = " << fmt(s.kernel.h()) << " m\n";
+    o << "  support radius     = " << fmt(s.kernel.support()) << " m\n";
+    o << "  eta2ByH2             " << fmt(s.schemes.eta2ByH2) << '\n';
+    o << "  K_ref              = " << fmt(s.freeSurface.referenceSumF(), 10)
+      << "  (lattice full-support sum of V F; continuous integral "
+      << fmt(LatticeSums<Dim>::continuousIntegralF(s.kernel) / std::pow(s.dx, 0), 10) << ")\n";
+    o << "  freeSurface          { shepardThreshold " << fmt(s.freeSurface.settings().shepardThreshold)
+      << "; bandWidthByDx " << fmt(s.freeSurface.settings().bandWidth / s.dx) << "; }\n";
+    o << "  free-surface band  = " << s.freeSurface.gatedCount() << " particles\n";
+    o << "  neighbour pairs    = " << s.neighbours.pairs() << " ("
+      << fmt(static_cast<double>(s.neighbours.pairs()) / std::max<std::size_t>(1, s.particles.size()), 4)
+      << " per particle)\n";
+    o << "  particles move     = " << (moving_ ? "yes (neighbours rebuilt every step)" : "no (neighbours built once)")
+      << '\n';
+    const TimeStepFactors& f = s.schemes.timeStep;
+    o << "  timeStep             { cfl " << f.cfl << "; force " << f.force << "; capillary " << f.capillary
+      << "; viscous " << f.viscous << "; heat " << f.heat << "; latentBand " << f.latentBand << "; maxGrowth "
+      << f.maxGrowth << "; }\n";
+    log_.stream() << o.str();
+    log_.stream() << describe(time_->controls());
+    for (const auto& m : modules_) m->describe(log_);
+    log_.stream() << "  functions           ";
+    if (functionObjects_.empty()) log_.stream() << " none";
+    for (const auto& fo : functionObjects_) log_.stream() << ' ' << fo->name();
+    log_.stream() << "\n\n";
+}
+
+template <int Dim>
+TimeStepLimit SolverLoop<Dim>::stabilityLimit() const
+{
+    TimeStepLimit limit;
+    for (const auto& m : modules_) {
+        const TimeStepLimit l = m->maxDeltaT(*sim_);
+        if (l.value < limit.value) limit = l;
+    }
+    return limit;
+}
+
+template <int Dim>
+void SolverLoop<Dim>::step()
+{
+    Simulation<Dim>& s = *sim_;
+    Stopwatch watch;
+    if (moving_) s.updateNeighbours();
+    timers_.neighbours += watch.seconds();
+    watch.restart();
+
+    for (auto& m : modules_) m->preStep(s);
+    const TimeStepLimit limit = stabilityLimit();
+    const double dt = time_->chooseDeltaT(limit.value, limit.name.empty() ? "none" : limit.name);
+    if (time_->exceedsStabilityLimit())
+        log_.warning("the fixed deltaT " + fmt(dt) + " exceeds the " + limit.name + " stability limit " +
+                     fmt(limit.value));
+
+    // The paper's Algorithm 1 (ARCHITECTURE.md "The step").
+    for (auto& m : modules_) m->heat(s, dt);
+    for (auto& m : modules_) m->viscosity(s, dt);
+    for (auto& m : modules_) m->forces(s, dt);
+    for (auto& m : modules_) m->projection(s, dt);
+    for (auto& m : modules_) m->solidMotion(s, dt);
+    for (auto& m : modules_) m->advect(s, dt);
+    for (auto& m : modules_) m->phase(s);
+    timers_.modules += watch.seconds();
+
+    time_->advance();
+    ++steps_;
+    particleSteps_ += s.particles.size();
+}
+
+template <int Dim>
+void SolverLoop<Dim>::write()
+{
+    Stopwatch watch;
+    const std::string name = time_->timeName();
+    if (time_->timeNamePrecision() > time_->controls().timePrecision)
+        log_.warning("time " + name + " needs more digits than timePrecision " +
+                     std::to_string(time_->controls().timePrecision) + " to keep its directory distinct");
+    const TimeState state{time_->value(), time_->timeIndex(), time_->deltaT(), time_->deltaT0()};
+    writeState(*sim_, name, state, *series_, time_->controls().writeFormat == WriteFormat::binary);
+    time_->recordWrite();
+    written_.push_back(caseDir_ / name);
+    for (const auto& dir : time_->timeDirsToPurge(written_)) {
+        const std::string purged = dir.filename().string();
+        std::filesystem::remove_all(dir);
+        for (const auto& [t, file] : series_->entries())
+            if (file.rfind(purged + "/", 0) == 0) {
+                series_->remove(t);
+                break;
+            }
+        series_->write();
+    }
+    std::erase_if(written_, [](const auto& d) { return !std::filesystem::exists(d); });
+    timers_.output += watch.seconds();
+}
+
+template <int Dim>
+void SolverLoop<Dim>::executeFunctionObjects(bool writeTime)
+{
+    Stopwatch watch;
+    const FunctionObjectContext<Dim> context{sim_->particles, time_->value(), time_->timeIndex(), writeTime};
+    for (auto& fo : functionObjects_) fo->execute(context);
+    timers_.functionObjects += watch.seconds();
+}
+
+template <int Dim>
+void SolverLoop<Dim>::printProgress(const Stopwatch& wall) const
+{
+    const double elapsed = wall.seconds();
+    const double start = time_->controls().startTime;
+    const double done = time_->value() - start;
+    const double total = time_->controls().endTime - start;
+    std::ostringstream o;
+    o << "Time = " << time_->timeName() << "  step " << time_->timeIndex() << "  dt " << fmt(time_->deltaT(), 4)
+      << " (" << time_->boundName();
+    if (time_->limitName() != time_->boundName()) o << ", fitted to " << time_->limitName();
+    o << ")";
+    for (const auto& m : modules_) {
+        const std::string p = m->progress();
+        if (!p.empty()) o << "  " << p;
+    }
+    o << "  wall " << fmt(elapsed, 4) << " s";
+    if (done > 0 && total > done) o << "  ETA " << fmt(elapsed * (total - done) / done, 3) << " s";
+    if (time_->writeTime()) o << "  [written]";
+    log_.info(o.str());
+}
+
+template <int Dim>
+void SolverLoop<Dim>::printSummary(double wall) const
+{
+    std::ostringstream o;
+    o << "\nEnd: " << time_->stopReason() << " at time " << time_->timeName() << "\n";
+    o << "  steps                " << steps_ << '\n';
+    o << "  wall time            " << fmt(wall, 4) << " s\n";
+    if (particleSteps_ > 0)
+        o << "  per particle-step    " << fmt(1e9 * wall / static_cast<double>(particleSteps_), 4) << " ns ("
+          << fmt(static_cast<double>(particleSteps_) / std::max(wall, 1e-12), 4) << " particle-steps/s)\n";
+    auto share = [&](const char* what, double t) {
+        o << "  " << std::left << std::setw(21) << what << fmt(t, 4) << " s (" << fmt(100 * t / std::max(wall, 1e-12), 3)
+          << "%)\n";
+    };
+    share("neighbours", timers_.neighbours);
+    share("physics", timers_.modules);
+    share("function objects", timers_.functionObjects);
+    share("output", timers_.output);
+    for (const auto& m : modules_) {
+        const std::string t = m->timingSummary();
+        if (!t.empty()) o << t;
+    }
+    log_.stream() << o.str();
+}
+
+template <int Dim>
+int SolverLoop<Dim>::run()
+{
+    printSettings();
+    installStopSignalHandlers();
+    const auto controlDictPath = caseDir_ / "system/controlDict";
+    Stopwatch wall;
+    executeFunctionObjects(false);
+    log_.info("Starting time loop at time " + time_->timeName());
+    while (time_->running()) {
+        step();
+        for (const std::string& message : time_->readIfModified(controlDictPath, [&] {
+                 controlDict_ = readCaseDictionary(caseDir_, "system/controlDict");
+                 TimeControls c = readTimeControls(controlDict_);
+                 c.maxGrowth = sim_->schemes.timeStep.maxGrowth;
+                 return c;
+             }))
+            log_.info("system/controlDict: " + message);
+        const bool writing = time_->writeTime();
+        if (writing) write();
+        executeFunctionObjects(writing);
+        if (time_->logTime()) printProgress(wall);
+    }
+    printSummary(wall.seconds());
+    return 0;
+}
+
+template class SolverLoop<2>;
+template class SolverLoop<3>;
+
+}  // namespace spherule

@@ -1,0 +1,53 @@
+#pragma once
+// The driver: reads the case, then runs the paper's Algorithm 1 (ARCHITECTURE.md "The step")
+// by calling the hooks of the modules the case switches on.
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "core/Log.hpp"
+#include "functionObjects/FunctionObject.hpp"
+#include "io/Time.hpp"
+#include "physics/PhysicsModule.hpp"
+#include "physics/StateIO.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class SolverLoop {
+public:
+    SolverLoop(const std::filesystem::path& caseDir, const PhysicsProperties& physics, Log& log);
+    ~SolverLoop();
+    // Runs to endTime (or a stop request); returns the exit status.
+    int run();
+
+private:
+    void printSettings() const;
+    TimeStepLimit stabilityLimit() const;
+    void step();
+    void write();
+    void executeFunctionObjects(bool writeTime);
+    void printProgress(const Stopwatch& wall) const;
+    void printSummary(double wallSeconds) const;
+
+    std::filesystem::path caseDir_;
+    Log& log_;
+    Dictionary controlDict_;
+    std::unique_ptr<Time> time_;
+    std::unique_ptr<Simulation<Dim>> sim_;
+    std::vector<std::unique_ptr<PhysicsModule<Dim>>> modules_;
+    std::vector<std::unique_ptr<FunctionObject<Dim>>> functionObjects_;
+    std::unique_ptr<PvdSeries> series_;
+    std::vector<std::filesystem::path> written_;
+    bool moving_ = false;
+    long long steps_ = 0;
+    std::size_t particleSteps_ = 0;
+    struct Timers {
+        double neighbours = 0, modules = 0, functionObjects = 0, output = 0;
+    } timers_;
+};
+
+extern template class SolverLoop<2>;
+extern template class SolverLoop<3>;
+
+}  // namespace spherule

@@ -1,0 +1,55 @@
+#pragma once
+// Function objects (controlDict `functions`): OpenFOAM-style monitors that write columns to
+// postProcessing/<name>/<startTime>/<name>.dat while the solver runs.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/Dictionary.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace spherule {
+
+template <int Dim>
+struct FunctionObjectContext {
+    const ParticleSet<Dim>& particles;
+    double time;
+    long long timeIndex;
+    bool writeTime;  // the solver writes fields at this step
+};
+
+// When a function object executes: `writeControl timeStep; writeInterval N;` (every N steps,
+// the default with N = 1), `writeControl writeTime;` (with the field output), or
+// `writeControl adjustableRunTime|runTime; writeInterval T;` (first step at or past each multiple of T).
+struct ExecutionControl {
+    enum class Mode { timeStep, writeTime, runTime } mode = Mode::timeStep;
+    double interval = 1;
+    double nextTime = 0;
+    bool due(double time, long long timeIndex, bool writeTime);
+};
+
+template <int Dim>
+class FunctionObject {
+public:
+    virtual ~FunctionObject() = default;
+    const std::string& name() const { return name_; }
+    // Called once at the start (initial state) and after every step.
+    void execute(const FunctionObjectContext<Dim>& context);
+
+protected:
+    FunctionObject(std::string name, const Dictionary& dict);
+    virtual void write(const FunctionObjectContext<Dim>& context) = 0;
+    const std::string name_;
+    ExecutionControl control_;
+};
+
+// The one registration point: builds every entry of controlDict's `functions`.
+// `outputDir` is postProcessing/ of the case; `startTimeName` names the run's start time.
+template <int Dim>
+std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Dictionary& controlDict,
+                                                                        const std::filesystem::path& outputDir,
+                                                                        const std::string& startTimeName,
+                                                                        const ParticleSet<Dim>& particles);
+
+}  // namespace spherule

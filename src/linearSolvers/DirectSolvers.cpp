@@ -1,0 +1,225 @@
+// SuiteSparse's sparse direct solvers through Eigen: CHOLMOD (supernodal Cholesky) for the
+// symmetric positive definite systems, UMFPACK (multifrontal LU) for general ones. The
+// symbolic analysis (fill-reducing ordering, elimination tree) runs only when the pattern
+// changes; each compute() refactorises numerically; one factor serves every right-hand side
+// (the three velocity components, SPEC.md section 6).
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "linearSolvers/LinearSolverDetail.hpp"
+
+namespace spherule::detail {
+
+namespace {
+
+// Refinement steps x += A^-1 (b - A x) allowed when a solve misses the tolerance: one or
+// two recover the round-off lost on an ill-conditioned matrix.
+constexpr int maxRefinementSteps = 2;
+
+std::string scientific(double value)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+    return buffer;
+}
+
+// FNV-1a over the pattern arrays: catches a broken patternChanged = false promise, which
+// would otherwise factorise with a stale symbolic analysis.
+std::uint64_t patternHash(const SparseMatrix& A)
+{
+    std::uint64_t hash = 1469598103934665603ull;
+    auto mix = [&hash](std::uint64_t value) {
+        hash ^= value;
+        hash *= 1099511628211ull;
+    };
+    mix(static_cast<std::uint64_t>(A.rows()));
+    for (Eigen::Index j = 0; j <= A.outerSize(); ++j) mix(static_cast<std::uint64_t>(A.outerIndexPtr()[j]));
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) mix(static_cast<std::uint64_t>(A.innerIndexPtr()[k]));
+    return hash;
+}
+
+// Eigen keeps the failure details protected; these expose them for the diagnosis.
+class CholmodLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+public:
+    const cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+
+class UmfpackLU : public Eigen::UmfPackLU<SparseMatrix> {
+public:
+    int status() const { return m_fact_errorCode; }  // of the last symbolic or numeric step
+};
+
+// What the two direct solvers share: pattern bookkeeping, checks, solve with refinement.
+template <class Factorisation>
+class DirectSolver : public LinearSolver {
+public:
+    DirectSolver(const std::string& systemName, const LinearSolverSettings& settings)
+        : LinearSolver(systemName, settings)
+    {
+    }
+
+    void compute(const SparseMatrix& A, bool patternChanged) final
+    {
+        const Stopwatch clock;
+        const std::string prefix = diagnosisPrefix(systemName_, method());
+        checkMatrix(A, prefix);
+        const std::uint64_t hash = patternHash(A);
+        const bool analyse = patternChanged || !analysed_ || hash != patternHash_;
+        matrix_ = nullptr;
+        if (analyse) {
+            analysed_ = false;
+            analysePattern(A, prefix);
+            analysed_ = true;
+            patternHash_ = hash;
+        }
+        factorise(A, prefix);
+        matrix_ = &A;
+        computeSeconds_ = clock.seconds();
+    }
+
+    SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) final
+    {
+        const Stopwatch clock;
+        SolveReport report;
+        report.system = systemName_;
+        report.method = method();
+        report.computeSeconds = computeSeconds_;
+        const std::string prefix = diagnosisPrefix(systemName_, report.method);
+        if (matrix_ == nullptr) throw Error(prefix + "solve() called before a successful compute()");
+        checkVector(b, matrix_->rows(), "right-hand side", prefix);
+
+        const double bNorm = b.norm();
+        if (bNorm == 0) {
+            x.setZero(matrix_->rows());
+            report.converged = true;
+            report.seconds = clock.seconds();
+            return report;
+        }
+        x = factorisation_.solve(b);
+        report.iterations = 1;
+        double residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+        for (int step = 0; step < maxRefinementSteps && residual > settings_.tolerance &&
+                           std::isfinite(residual);
+             ++step) {
+            correction_ = factorisation_.solve(residualWork_);
+            x += correction_;
+            ++report.iterations;
+            residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+        }
+        report.residual = residual;
+        report.converged = residual <= settings_.tolerance;
+        report.seconds = clock.seconds();
+        if (!report.converged)
+            throw Error(prefix + "relative residual " + scientific(residual) + " after " +
+                        std::to_string(report.iterations - 1) +
+                        " refinement steps misses the tolerance " +
+                        scientific(settings_.tolerance) +
+                        ": the matrix is singular or very ill-conditioned");
+        return report;
+    }
+
+protected:
+    virtual void analysePattern(const SparseMatrix& A, const std::string& prefix) = 0;
+    virtual void factorise(const SparseMatrix& A, const std::string& prefix) = 0;
+
+    Factorisation factorisation_;
+
+private:
+    const SparseMatrix* matrix_ = nullptr;  // the caller's A (see LinearSolver::compute)
+    bool analysed_ = false;
+    std::uint64_t patternHash_ = 0;
+    double computeSeconds_ = 0;
+    Eigen::VectorXd residualWork_;
+    Eigen::VectorXd correction_;
+};
+
+// Supernodal LL^T of the lower triangle (BLAS-3 on dense supernodes).
+class CholmodSolver final : public DirectSolver<CholmodLLT> {
+public:
+    CholmodSolver(const std::string& systemName, const LinearSolverSettings& settings)
+        : DirectSolver(systemName, settings)
+    {
+        // Failures are diagnosed here, in the project's error format; keep CHOLMOD quiet.
+        factorisation_.cholmod().print = 0;
+    }
+
+private:
+    void analysePattern(const SparseMatrix& A, const std::string& prefix) override
+    {
+        factorisation_.analyzePattern(A);
+        if (factorisation_.factor() == nullptr || factorisation_.cholmod().status < CHOLMOD_OK)
+            throw Error(prefix + "symbolic analysis failed (CHOLMOD status " +
+                        std::to_string(factorisation_.cholmod().status) +
+                        (factorisation_.cholmod().status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory" : "") +
+                        ")");
+    }
+
+    void factorise(const SparseMatrix& A, const std::string& prefix) override
+    {
+        factorisation_.factorize(A);
+        const int status = factorisation_.cholmod().status;
+        if (status == CHOLMOD_NOT_POSDEF || factorisation_.info() != Eigen::Success) {
+            std::string message = prefix + "the matrix is not positive definite";
+            if (status == CHOLMOD_NOT_POSDEF)
+                message += " (the Cholesky factorisation broke down at column " +
+                           std::to_string(factorisation_.factor()->minor) + " of " +
+                           std::to_string(A.rows()) + ")";
+            message += "; CHOLMOD and CG need a symmetric positive definite matrix: check the "
+                       "assembly (sign, diagonal, free-surface term), or use a non-symmetric "
+                       "method (UMFPACK or BiCGSTAB)";
+            throw Error(message);
+        }
+        if (status < CHOLMOD_OK)
+            throw Error(prefix + "numeric factorisation failed (CHOLMOD status " +
+                        std::to_string(status) +
+                        (status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory" : "") + ")");
+    }
+};
+
+class UmfpackSolver final : public DirectSolver<UmfpackLU> {
+public:
+    using DirectSolver::DirectSolver;
+
+private:
+    void analysePattern(const SparseMatrix& A, const std::string& prefix) override
+    {
+        factorisation_.analyzePattern(A);
+        if (factorisation_.info() != Eigen::Success)
+            throw Error(prefix + "symbolic analysis failed (UMFPACK status " +
+                        std::to_string(factorisation_.status()) + ")");
+    }
+
+    void factorise(const SparseMatrix& A, const std::string& prefix) override
+    {
+        factorisation_.factorize(A);
+        if (factorisation_.info() == Eigen::Success) return;
+        const int status = factorisation_.status();
+        if (status == UMFPACK_WARNING_singular_matrix)
+            throw Error(prefix + "the matrix is singular (a zero pivot in the LU factorisation): "
+                                 "check the assembly; a closed domain without free surface needs "
+                                 "a pressure reference (pRef)");
+        throw Error(prefix + "numeric factorisation failed (UMFPACK status " + std::to_string(status) +
+                    (status == UMFPACK_ERROR_out_of_memory ? ": out of memory" : "") + ")");
+    }
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> makeCholmodSolver(const std::string& systemName,
+                                                const LinearSolverSettings& settings)
+{
+    return std::make_unique<CholmodSolver>(systemName, settings);
+}
+
+std::unique_ptr<LinearSolver> makeUmfpackSolver(const std::string& systemName,
+                                                const LinearSolverSettings& settings)
+{
+    return std::make_unique<UmfpackSolver>(systemName, settings);
+}
+
+}  // namespace spherule::detail

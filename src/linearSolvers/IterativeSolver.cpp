@@ -1,0 +1,186 @@
+// Eigen's Krylov solvers behind the LinearSolver interface: CG for the symmetric positive
+// definite SPH systems (ARCHITECTURE.md "Linear systems"), BiCGSTAB for non-symmetric ones.
+#include <Eigen/IterativeLinearSolvers>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "linearSolvers/LinearSolverDetail.hpp"
+
+namespace spherule::detail {
+
+namespace {
+
+// ILUT's dual threshold (Saad): entries below droptol * |row| are dropped and each row of
+// L and U keeps at most fillfactor * (nonzeros of the row of A) / 2 entries; Eigen's defaults
+// (1e-12, 10) make it a near-complete LU, too heavy at 1e6 unknowns. (1e-3, 2) against
+// (1e-4, 4) on the radius-3 stencil at 1e4 unknowns: setup 0.32 s instead of 1.3 s, 15
+// iterations instead of 9 (bench/linearSolvers).
+constexpr double ilutDropTolerance = 1e-3;
+constexpr int ilutFillFactor = 2;
+
+std::string scientific(double value)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+    return buffer;
+}
+
+// CG with UpLo = Lower|Upper reads the whole matrix; Eigen then multiplies with the
+// transpose of the column-major storage (A^T = A), a row-major product that Eigen runs with
+// OpenMP. bench/linearSolvers measures this against an explicit row-major copy.
+template <class Preconditioner>
+using ConjugateGradient = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>;
+template <class Preconditioner>
+using BiCGSTAB = Eigen::BiCGSTAB<SparseMatrix, Preconditioner>;
+using IncompleteCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+template <class EigenSolver>
+class IterativeSolver final : public LinearSolver {
+public:
+    IterativeSolver(const std::string& systemName, const LinearSolverSettings& settings)
+        : LinearSolver(systemName, settings)
+    {
+        if constexpr (std::is_same_v<typename EigenSolver::Preconditioner, Eigen::IncompleteLUT<double>>) {
+            solver_.preconditioner().setDroptol(ilutDropTolerance);
+            solver_.preconditioner().setFillfactor(ilutFillFactor);
+        }
+        solver_.setTolerance(settings_.tolerance);
+    }
+
+    void compute(const SparseMatrix& A, bool patternChanged) override
+    {
+        const Stopwatch clock;
+        const std::string prefix = diagnosisPrefix(systemName_, method());
+        checkMatrix(A, prefix);
+        // A changed size or count means a changed pattern whatever the caller promised.
+        if (patternChanged || matrix_ == nullptr || A.rows() != size_ || A.nonZeros() != nonZeros_)
+            solver_.analyzePattern(A);
+        solver_.factorize(A);
+        matrix_ = nullptr;
+        if (solver_.info() != Eigen::Success)
+            throw Error(prefix + "the preconditioner could not be built (a zero or negative "
+                                 "pivot): check that the matrix is " +
+                        std::string(settings_.solver == "CG" ? "symmetric positive definite"
+                                                             : "non-singular") +
+                        ", or choose preconditioner jacobi");
+        matrix_ = &A;
+        size_ = A.rows();
+        nonZeros_ = A.nonZeros();
+        computeSeconds_ = clock.seconds();
+    }
+
+    SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override
+    {
+        const Stopwatch clock;
+        SolveReport report;
+        report.system = systemName_;
+        report.method = method();
+        report.computeSeconds = computeSeconds_;
+        const std::string prefix = diagnosisPrefix(systemName_, report.method);
+        if (matrix_ == nullptr) throw Error(prefix + "solve() called before a successful compute()");
+        checkVector(b, size_, "right-hand side", prefix);
+
+        const double bNorm = b.norm();
+        if (bNorm == 0) {
+            x.setZero(size_);
+            report.converged = true;
+            report.seconds = clock.seconds();
+            return report;
+        }
+        if (x.size() != size_)
+            x.setZero(size_);
+        else
+            checkVector(x, size_, "initial guess", prefix);
+
+        const double tolerance = settings_.tolerance;
+        const int maxIter = settings_.maxIter;
+        const double initialResidual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+        double residual = initialResidual;
+        bool stalled = false;
+        // Eigen stops on its recursively updated residual, which drifts from the true one by
+        // round-off: continue from the returned x until the true residual meets the tolerance.
+        while (residual > tolerance && report.iterations < maxIter) {
+            solver_.setMaxIterations(maxIter - report.iterations);
+            x = solver_.solveWithGuess(b, x);  // Eigen starts from x in place
+            const int iterations = static_cast<int>(solver_.iterations());
+            report.iterations += iterations;
+            residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+            if (!std::isfinite(residual)) break;
+            if (iterations == 0) {
+                stalled = residual > tolerance;
+                break;
+            }
+        }
+        report.residual = residual;
+        report.converged = residual <= tolerance;
+        report.seconds = clock.seconds();
+        if (!report.converged) throw Error(prefix + diagnosis(report, initialResidual, stalled));
+        return report;
+    }
+
+private:
+    std::string diagnosis(const SolveReport& report, double initialResidual, bool stalled) const
+    {
+        const bool isCG = settings_.solver == "CG";
+        std::string what;
+        if (!std::isfinite(report.residual))
+            what = "the residual became " + scientific(report.residual) + " after " +
+                   std::to_string(report.iterations) + " iterations (breakdown)";
+        else if (stalled)
+            what = "stalled at relative residual " + scientific(report.residual) + " after " +
+                   std::to_string(report.iterations) + " iterations";
+        else
+            what = "no convergence in " + std::to_string(report.iterations) +
+                   " iterations (maxIter " + std::to_string(settings_.maxIter) +
+                   "): relative residual " + scientific(report.residual);
+        what += ", tolerance " + scientific(settings_.tolerance) + ", initial residual " +
+                scientific(initialResidual);
+        const bool diverged = !std::isfinite(report.residual) || report.residual > initialResidual;
+        if (isCG && (diverged || stalled))
+            what += "; CG needs a symmetric positive definite matrix: if this one is not, use "
+                    "BiCGSTAB or UMFPACK";
+        else
+            what += "; raise maxIter, choose a stronger preconditioner, or a direct solver "
+                    "(CHOLMOD if the matrix is symmetric positive definite, UMFPACK otherwise)";
+        return what;
+    }
+
+    EigenSolver solver_;
+    const SparseMatrix* matrix_ = nullptr;  // the caller's A (see LinearSolver::compute)
+    Eigen::Index size_ = 0;
+    Eigen::Index nonZeros_ = 0;
+    double computeSeconds_ = 0;
+    Eigen::VectorXd residualWork_;
+};
+
+template <class EigenSolver>
+std::unique_ptr<LinearSolver> make(const std::string& systemName, const LinearSolverSettings& settings)
+{
+    return std::make_unique<IterativeSolver<EigenSolver>>(systemName, settings);
+}
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> makeIterativeSolver(const std::string& systemName,
+                                                  const LinearSolverSettings& settings)
+{
+    const std::string& preconditioner = settings.preconditioner;
+    if (settings.solver == "CG") {
+        if (preconditioner == "jacobi") return make<ConjugateGradient<Eigen::DiagonalPreconditioner<double>>>(systemName, settings);
+        if (preconditioner == "incompleteCholesky") return make<ConjugateGradient<IncompleteCholesky>>(systemName, settings);
+        if (preconditioner == "none") return make<ConjugateGradient<Eigen::IdentityPreconditioner>>(systemName, settings);
+    }
+    if (settings.solver == "BiCGSTAB") {
+        if (preconditioner == "ILUT") return make<BiCGSTAB<Eigen::IncompleteLUT<double>>>(systemName, settings);
+        if (preconditioner == "jacobi") return make<BiCGSTAB<Eigen::DiagonalPreconditioner<double>>>(systemName, settings);
+        if (preconditioner == "none") return make<BiCGSTAB<Eigen::IdentityPreconditioner>>(systemName, settings);
+    }
+    // checkLinearSolverSettings has rejected every other pair.
+    throw Error("linear solver for " + systemName + ": no method " + settings.solver + " with " +
+                preconditioner);
+}
+
+}  // namespace spherule::detail

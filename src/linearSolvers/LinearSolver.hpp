@@ -1,0 +1,84 @@
+#pragma once
+// Sparse linear solvers for the SPH systems of SPEC.md sections 4-6 (implicit heat, pressure
+// Poisson, implicit viscosity): Eigen CG/BiCGSTAB with preconditioners, CHOLMOD, UMFPACK.
+// Chosen per system in system/sphSolution (CASES.md); every solve returns a SolveReport for
+// the log, and a solve that does not converge throws spherule::Error with a diagnosis.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <string>
+
+namespace spherule {
+
+class Dictionary;
+
+// Column-major with int indices: what CHOLMOD and UMFPACK take without a copy.
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+struct LinearSolverSettings {
+    std::string solver = "CG";                          // CG | BiCGSTAB | CHOLMOD | UMFPACK
+    std::string preconditioner = "incompleteCholesky";  // jacobi | incompleteCholesky | ILUT | none
+    double tolerance = 1e-8;                            // relative residual |b - Ax| / |b|
+    int maxIter = 1000;                                 // iterative solvers only
+};
+
+// Reads one sub-dictionary of system/sphSolution (p, U or T). Entries solver,
+// preconditioner, tolerance, maxIter are optional. Without `preconditioner` the solver's
+// natural one is taken: incompleteCholesky for CG, ILUT for BiCGSTAB, none for the direct
+// solvers. Unknown keywords, unknown names, incompatible pairs (CG with ILUT, BiCGSTAB with
+// incompleteCholesky, a direct solver with a preconditioner), tolerance <= 0 and maxIter < 1
+// are errors located at the entry.
+LinearSolverSettings readLinearSolverSettings(const Dictionary& dict);
+
+// Throws spherule::Error (unlocated) for the same mistakes in programmatically built settings.
+// A direct solver ignores `preconditioner` here (the struct's default names one).
+void checkLinearSolverSettings(const LinearSolverSettings& settings);
+
+struct SolveReport {
+    std::string system;  // "p", "U", "T", ... as given to create()
+    std::string method;  // e.g. "CG+incompleteCholesky", "CHOLMOD"
+    int iterations = 0;  // Krylov iterations; direct solvers: triangular solves (1 + refinement)
+    double residual = 0;  // true relative residual |b - Ax| / |b| of the returned x
+    bool converged = false;
+    double seconds = 0;         // wall time of this solve
+    double computeSeconds = 0;  // wall time of the compute() this solve used
+
+    // One log line: "p: CG+incompleteCholesky: 23 iterations, residual 4.1e-09, 0.012 s".
+    std::string str() const;
+};
+
+class LinearSolver {
+public:
+    // Throws spherule::Error for settings that checkLinearSolverSettings rejects.
+    static std::unique_ptr<LinearSolver> create(const std::string& systemName,
+                                                const LinearSolverSettings& settings);
+    virtual ~LinearSolver();
+    LinearSolver(const LinearSolver&) = delete;
+    LinearSolver& operator=(const LinearSolver&) = delete;
+
+    // Prepares for A (symmetric positive definite for CG and CHOLMOD; CG reads both
+    // triangles, CHOLMOD the lower one). patternChanged = false promises the sparsity
+    // pattern equals the previous call's: direct solvers then skip the symbolic analysis,
+    // preconditioners keep their ordering. The solver keeps a reference to A (as Eigen's
+    // solvers do): A must stay alive and unchanged until the next compute().
+    // Throws on a non-square or non-finite A and on a failed factorisation.
+    virtual void compute(const SparseMatrix& A, bool patternChanged) = 0;
+
+    // Solves A x = b; on entry x is the initial guess of an iterative method (warm start;
+    // a wrong-sized x means a zero guess). Several right-hand sides after one compute()
+    // share one factorisation. b = 0 gives x = 0. Throws spherule::Error with the method,
+    // iterations, residual reached and tolerance if the tolerance is not met.
+    virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+
+    const std::string& systemName() const { return systemName_; }
+    const LinearSolverSettings& settings() const { return settings_; }
+    std::string method() const;  // as in SolveReport::method
+
+protected:
+    LinearSolver(std::string systemName, LinearSolverSettings settings);
+
+    std::string systemName_;
+    LinearSolverSettings settings_;
+};
+
+}  // namespace spherule

@@ -1,0 +1,67 @@
+#pragma once
+// The case-wide settings every application shares: constant/physicsProperties (which models
+// are on), system/sphSchemes (kernel, h/dx, eta, free-surface gate, time-step factors),
+// constant/transportProperties (densities) and constant/domain. Each reader checks keywords
+// first, then reads with located errors (CASES.md).
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "io/Dictionary.hpp"
+#include "kernels/Kernel.hpp"
+
+namespace spherule {
+
+// A model switch: `off`, `on`, or a sub-dictionary of options (which means on).
+struct ModelSwitch {
+    bool on = false;
+    std::optional<Dictionary> options;  // present when given as a sub-dictionary
+};
+
+struct PhysicsProperties {
+    int dimension = 0;
+    ModelSwitch heatTransfer, phaseChange, flow, surfaceTension, gravity;
+    SourceLocation where;  // of the file, for errors about combinations
+};
+
+struct TimeStepFactors {
+    double cfl = 0.25, force = 0.25, capillary = 0.25;
+    std::array<double, 2> capillaryViscous{0.0, 0.0};  // set when surface tension lands
+    double viscous = 1.0, heat = 1.0, latentBand = 0.5, maxGrowth = 1.2;
+};
+
+struct SphSchemes {
+    KernelType kernel = KernelType::quintic;
+    double hByDx = 1.0;
+    double eta2ByH2 = 1e-4;
+    double shepardThreshold = 0.9;
+    std::optional<double> bandWidthByDx;  // default: support/dx - 1.5
+    TimeStepFactors timeStep;
+
+    double bandWidthByDxOrDefault(double supportByDx) const
+    {
+        return bandWidthByDx ? *bandWidthByDx : supportByDx - 1.5;
+    }
+};
+
+struct PhaseDensities {
+    double solid = 0, liquid = 0;
+};
+
+struct DomainSettings {
+    std::optional<std::array<double, 3>> min, max;
+    std::array<bool, 3> periodic{false, false, false};
+    SourceLocation where;
+};
+
+// Reads `caseDir/relative` with errors naming `relative` (as the user sees it in the case).
+Dictionary readCaseDictionary(const std::filesystem::path& caseDir, const std::string& relative);
+
+PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir);
+SphSchemes readSphSchemes(const std::filesystem::path& caseDir);
+// Density per phase (always needed: particle mass m = rho dx^d).
+PhaseDensities readDensities(const std::filesystem::path& caseDir);
+DomainSettings readDomain(const std::filesystem::path& caseDir);
+
+}  // namespace spherule

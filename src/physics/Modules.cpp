@@ -1,0 +1,27 @@
+#include "physics/Modules.hpp"
+
+namespace spherule {
+
+template <int Dim>
+std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<Dim>& sim)
+{
+    std::vector<std::unique_ptr<PhysicsModule<Dim>>> modules;
+    const PhysicsProperties& p = sim.physics;
+    // Models of later versions are refused by name rather than silently ignored.
+    auto notYet = [&](const ModelSwitch& s, const char* key) {
+        if (s.on)
+            throw Error(p.where, key,
+                        "this model is not available in this version of Spherule yet (set it off)");
+    };
+    notYet(p.heatTransfer, "heatTransfer");
+    notYet(p.phaseChange, "phaseChange");
+    notYet(p.flow, "flow");
+    notYet(p.surfaceTension, "surfaceTension");
+    notYet(p.gravity, "gravity");
+    return modules;
+}
+
+template std::vector<std::unique_ptr<PhysicsModule<2>>> createModules(const Simulation<2>&);
+template std::vector<std::unique_ptr<PhysicsModule<3>>> createModules(const Simulation<3>&);
+
+}  // namespace spherule

@@ -1,0 +1,110 @@
+"""Helpers for validation tests: copy a tutorial case, edit its dictionaries with
+spheruleDict, run it through its Allrun, and read its VTK output with meshio.
+
+Every test calls these with the build's bin directory on PATH (CTest passes
+SPHERULE_BUILD; the tutorials' Allrun scripts source etc/RunFunctions)."""
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+
+import meshio
+import numpy as np
+
+PROJECT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def build_dir():
+    return os.environ.get("SPHERULE_BUILD", os.path.join(PROJECT, "build"))
+
+
+def environment():
+    env = dict(os.environ)
+    env["SPHERULE_PROJECT"] = PROJECT
+    env["SPHERULE_BUILD"] = build_dir()
+    env["SPHERULE_ETC"] = os.path.join(PROJECT, "etc")
+    env["PATH"] = os.path.join(build_dir(), "bin") + os.pathsep + env.get("PATH", "")
+    return env
+
+
+def copy_case(tutorial, name=None, root=None):
+    """Copies tutorials/<tutorial> into a fresh temporary directory; returns its path."""
+    src = os.path.join(PROJECT, "tutorials", tutorial)
+    root = root or tempfile.mkdtemp(prefix="spherule_")
+    dst = os.path.join(root, name or os.path.basename(tutorial))
+    shutil.copytree(src, dst, ignore=shutil.ignore_patterns("log.*", "[0-9]*", "postProcessing", "*.pvd", "*.png"))
+    return dst
+
+
+def set_entry(case, file, entry, value):
+    """spheruleDict <case>/<file> -entry <entry> -set <value>."""
+    run(["spheruleDict", file, "-case", case, "-entry", entry, "-set", str(value)], cwd=case)
+
+
+def get_entry(case, file, entry):
+    return run(["spheruleDict", file, "-case", case, "-entry", entry], cwd=case).stdout.strip()
+
+
+def run(cmd, cwd, check=True, timeout=1800):
+    result = subprocess.run(cmd, cwd=cwd, env=environment(), capture_output=True, text=True, timeout=timeout)
+    if check and result.returncode != 0:
+        raise RuntimeError(
+            "command %s failed in %s (exit %d)\nstdout:\n%s\nstderr:\n%s"
+            % (" ".join(cmd), cwd, result.returncode, result.stdout[-3000:], result.stderr[-3000:])
+        )
+    return result
+
+
+def run_allrun(case, check=True):
+    """Runs the case's Allrun; on failure shows the end of every log."""
+    result = run(["bash", "./Allrun"], cwd=case, check=False)
+    if check and result.returncode != 0:
+        logs = ""
+        for f in sorted(os.listdir(case)):
+            if f.startswith("log."):
+                with open(os.path.join(case, f)) as fh:
+                    logs += "\n--- %s ---\n%s" % (f, fh.read()[-3000:])
+        raise RuntimeError("Allrun failed in %s:\n%s%s%s" % (case, result.stdout[-2000:], result.stderr[-2000:], logs))
+    return result
+
+
+def series(case):
+    """(time, file) pairs of <case>/<case>.pvd, sorted by time."""
+    pvd = os.path.join(case, os.path.basename(os.path.normpath(case)) + ".pvd")
+    root = ET.parse(pvd).getroot()
+    out = [(float(d.get("timestep")), d.get("file")) for d in root.iter("DataSet")]
+    return sorted(out)
+
+
+def time_dirs(case):
+    """Numeric time directories holding particles.vtu, sorted by value."""
+    dirs = []
+    for d in os.listdir(case):
+        if re.fullmatch(r"[-+]?[0-9.]+(e[-+]?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
+            dirs.append((float(d), d))
+    return [d for _, d in sorted(dirs)]
+
+
+def read(case, time_name):
+    """meshio mesh of <case>/<time_name>/particles.vtu."""
+    return meshio.read(os.path.join(case, time_name, "particles.vtu"))
+
+
+def field_data(mesh, name):
+    return float(np.asarray(mesh.field_data[name]).ravel()[0])
+
+
+def read_dat(path):
+    """Columns of a function-object .dat file as a dict of numpy arrays."""
+    with open(path) as fh:
+        header = None
+        rows = []
+        for line in fh:
+            if line.startswith("#"):
+                header = line[1:].split()
+            elif line.strip():
+                rows.append([float(v) for v in line.split()])
+    data = np.array(rows)
+    return {name: data[:, i] for i, name in enumerate(header)}
