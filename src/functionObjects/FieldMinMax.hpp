@@ -23,7 +23,7 @@ private:
     };
     std::vector<Selected> fields_;
     std::vector<double> row_;
-    DatWriter out_;
+    LazyDatWriter out_;
 };
 
 }  // namespace spherule

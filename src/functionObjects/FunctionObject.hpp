@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/DatWriter.hpp"
 #include "io/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -27,6 +28,27 @@ struct ExecutionControl {
     double interval = 1;
     double nextTime = 0;
     bool due(double time, long long timeIndex, bool writeTime);
+};
+
+// A .dat table created at its first row: constructing every function object (and so
+// checking all their settings) writes nothing.
+class LazyDatWriter {
+public:
+    LazyDatWriter(std::filesystem::path file, std::vector<std::string> columns)
+        : file_(std::move(file)), columns_(std::move(columns))
+    {
+    }
+    const std::vector<std::string>& columns() const { return columns_; }
+    void write(double time, std::span<const double> values)
+    {
+        if (!writer_) writer_ = std::make_unique<DatWriter>(file_, columns_);
+        writer_->write(time, values);
+    }
+
+private:
+    std::filesystem::path file_;
+    std::vector<std::string> columns_;
+    std::unique_ptr<DatWriter> writer_;
 };
 
 template <int Dim>

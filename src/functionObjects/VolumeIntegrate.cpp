@@ -9,6 +9,7 @@ std::vector<std::string> VolumeIntegrate<Dim>::columns(const ParticleSet<Dim>& p
 {
     std::vector<std::string> c{"mass", "volume"};
     if (p.findScalar("T") && p.findScalar("C")) c.push_back("thermalEnergy");
+    if (p.findScalar("surfaceHeat")) c.push_back("surfaceHeat");
     if (p.findScalar("latentEnergy")) c.push_back("latentEnergy");
     if (p.findScalar("liquidFraction")) c.push_back("liquidFraction");
     if (p.findVector("U")) {
@@ -30,6 +31,7 @@ VolumeIntegrate<Dim>::VolumeIntegrate(std::string name, const Dictionary& dict, 
       capacity_(particles.findScalar("C")),
       latentEnergy_(particles.findScalar("latentEnergy")),
       liquidFraction_(particles.findScalar("liquidFraction")),
+      surfaceHeat_(particles.findScalar("surfaceHeat")),
       velocity_(particles.findVector("U")),
       out_(file, columns(particles))
 {
@@ -58,6 +60,11 @@ void VolumeIntegrate<Dim>::write(const FunctionObjectContext<Dim>& context)
         double e = 0;
         for (std::size_t a = 0; a < n; ++a) e += m[a] * C[a] * T[a];
         row_[c++] = e;
+    }
+    if (surfaceHeat_) {  // heat that entered through the free surface since the start
+        double q = 0;
+        for (double v : p[*surfaceHeat_]) q += v;
+        row_[c++] = q;
     }
     if (latentEnergy_) {
         double e = 0;

@@ -20,10 +20,10 @@ private:
     void write(const FunctionObjectContext<Dim>& context) override;
     static std::vector<std::string> columns(const ParticleSet<Dim>& particles);
     ScalarField mass_, density_;
-    std::optional<ScalarField> temperature_, capacity_, latentEnergy_, liquidFraction_;
+    std::optional<ScalarField> temperature_, capacity_, latentEnergy_, liquidFraction_, surfaceHeat_;
     std::optional<VectorField> velocity_;
     std::vector<double> row_;
-    DatWriter out_;
+    LazyDatWriter out_;
 };
 
 }  // namespace spherule

@@ -389,6 +389,7 @@ void markOrigin(Dictionary& dict, const std::string& origin)
 constexpr int maxDictionaryDepth = 100;
 constexpr std::size_t maxListDepth = 1000;
 constexpr std::size_t maxIncludeDepth = 32;
+constexpr std::size_t maxValueTokens = 1'000'000;   // stops macro doubling from exhausting memory
 
 // ---------------------------------------------------------------------------------------
 // Parser
@@ -597,6 +598,8 @@ private:
                     (void)semicolon;
                     return;
                 }
+                if (e.tokens.size() + m.tokens.size() > maxValueTokens)
+                    throw Error(where, path, "value too large after expanding $" + t.text);
                 if (!stack.empty()) stack.back().items += countItems(m.tokens);
                 for (Token token : m.tokens) {
                     token.where = where;  // errors point at the use, which names this entry

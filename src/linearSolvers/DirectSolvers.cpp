@@ -67,10 +67,10 @@ public:
     {
         const Stopwatch clock;
         const std::string prefix = diagnosisPrefix(systemName_, method());
+        matrix_ = nullptr;  // no solve with a stale factor after a failed compute()
         checkMatrix(A, prefix);
         const std::uint64_t hash = patternHash(A);
         const bool analyse = patternChanged || !analysed_ || hash != patternHash_;
-        matrix_ = nullptr;
         if (analyse) {
             analysed_ = false;
             analysePattern(A, prefix);

@@ -54,12 +54,15 @@ public:
     {
         const Stopwatch clock;
         const std::string prefix = diagnosisPrefix(systemName_, method());
+        matrix_ = nullptr;  // no solve with a stale matrix after a failed compute()
         checkMatrix(A, prefix);
         // A changed size or count means a changed pattern whatever the caller promised.
-        if (patternChanged || matrix_ == nullptr || A.rows() != size_ || A.nonZeros() != nonZeros_)
+        if (patternChanged || !analysed_ || A.rows() != size_ || A.nonZeros() != nonZeros_) {
+            analysed_ = false;
             solver_.analyzePattern(A);
+            analysed_ = true;
+        }
         solver_.factorize(A);
-        matrix_ = nullptr;
         if (solver_.info() != Eigen::Success)
             throw Error(prefix + "the preconditioner could not be built (a zero or negative "
                                  "pivot): check that the matrix is " +
@@ -150,6 +153,7 @@ private:
 
     EigenSolver solver_;
     const SparseMatrix* matrix_ = nullptr;  // the caller's A (see LinearSolver::compute)
+    bool analysed_ = false;
     Eigen::Index size_ = 0;
     Eigen::Index nonZeros_ = 0;
     double computeSeconds_ = 0;

@@ -4,6 +4,10 @@
 
 #include <cstdio>
 #include <ctime>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include "core/Error.hpp"
 static double cpuNow(){timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID,&t); return t.tv_sec+1e-9*t.tv_nsec;}
 #include "neighbours/NeighbourList.hpp"
@@ -67,6 +71,27 @@ double squaredCutoff(double support) {
     return t;
 }
 
+// Resize a pair array without preserving its contents (every entry is rewritten). On growth,
+// allocate with 1/8 slack so a slowly growing pair count does not reallocate at every build,
+// and ask for transparent huge pages before first touch: the pair arrays reach gigabytes, and
+// with 4 KiB pages the first build is dominated by page faults and every build by TLB misses.
+template <class T>
+void resizePairArray(std::vector<T>& v, std::size_t n) {
+    if (n > v.capacity()) {
+        v = std::vector<T>();  // release first: lower peak memory
+        v.reserve(n + n / 8);
+#ifdef __linux__
+        constexpr std::uintptr_t hugePage = std::uintptr_t(1) << 21;
+        const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+        const std::uintptr_t end = begin + v.capacity() * sizeof(T);
+        const std::uintptr_t alignedBegin = (begin + hugePage - 1) & ~(hugePage - 1);
+        if (end > alignedBegin + hugePage)
+            madvise(reinterpret_cast<void*>(alignedBegin), (end - alignedBegin) & ~(hugePage - 1), MADV_HUGEPAGE);
+#endif
+    }
+    v.resize(n);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -120,12 +145,12 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
     offset[0] = 0;
     for (int a = 0; a < n; ++a) offset[a + 1] = offset[a] + rowCount_[a];
     const std::size_t total = static_cast<std::size_t>(offset[n]);
-    neighbour.resize(total);
-    rab.resize(total);
-    r.resize(total);
-    W.resize(total);
-    gradW.resize(total);
-    F.resize(total);
+    resizePairArray(neighbour, total);
+    resizePairArray(rab, total);
+    resizePairArray(r, total);
+    resizePairArray(W, total);
+    resizePairArray(gradW, total);
+    resizePairArray(F, total);
 
     double T4 = cpuNow();
     // Pass 2: fill each row (written by one thread only) sorted by neighbour index, so the

@@ -3,5 +3,7 @@ add_library(spherule_physics
     Simulation.cpp
     Modules.cpp
     StateIO.cpp
+    heatConduction/ThermalProperties.cpp
+    heatConduction/HeatConduction.cpp
 )
 target_link_libraries(spherule_physics PUBLIC spherule_operators spherule_linearSolvers spherule_io)

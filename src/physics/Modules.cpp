@@ -1,5 +1,7 @@
 #include "physics/Modules.hpp"
 
+#include "physics/heatConduction/HeatConduction.hpp"
+
 namespace spherule {
 
 template <int Dim>
@@ -13,7 +15,7 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
             throw Error(p.where, key,
                         "this model is not available in this version of Spherule yet (set it off)");
     };
-    notYet(p.heatTransfer, "heatTransfer");
+    if (p.heatTransfer.on) modules.push_back(std::make_unique<HeatConduction<Dim>>(sim));
     notYet(p.phaseChange, "phaseChange");
     notYet(p.flow, "flow");
     notYet(p.surfaceTension, "surfaceTension");

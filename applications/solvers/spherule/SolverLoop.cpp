@@ -35,8 +35,12 @@ SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsP
 
     const auto start = time_->startDirectory(caseDir);
     if (!start)
-        throw Error(SourceLocation{"system/controlDict", 0, 0}, "startFrom",
-                    "no time directory to start from (run spheruleParticles first to write 0/particles.vtu)");
+        throw Error(SourceLocation{time_->controls().startFrom == StartFrom::latestTime
+                                       ? std::string("0/particles.vtu")
+                                       : formatTimeName(time_->controls().startTime, time_->controls().timePrecision) +
+                                             "/particles.vtu",
+                                   0, 0},
+                    "", "file not found: run spheruleParticles first to write the initial particles");
     const std::string startName = start->path.filename().string();
     const double dx = readSpacing(caseDir, startName);
 

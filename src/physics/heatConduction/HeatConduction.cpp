@@ -1,0 +1,410 @@
+#include "physics/heatConduction/HeatConduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "io/Dictionary.hpp"
+
+namespace spherule {
+
+namespace {
+
+constexpr double stefanBoltzmann = 5.670374419e-8;  // W/(m^2 K^4)
+
+std::string fmt(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s << std::setprecision(precision) << v;
+    return s.str();
+}
+
+// Pair conductivity of SPEC.md section 2: k_a + k_b, replaced by the harmonic mean
+// 4 k_a k_b / (k_a + k_b) where k jumps. The two agree when k_a = k_b, so the harmonic
+// form serves everywhere.
+inline double pairConductivity(double ka, double kb) { return 4.0 * ka * kb / (ka + kb); }
+
+LinearSolverSettings readHeatSolverSettings(const std::filesystem::path& caseDir)
+{
+    if (!std::filesystem::exists(caseDir / "system/sphSolution")) return {};
+    const Dictionary dict = readCaseDictionary(caseDir, "system/sphSolution");
+    if (!dict.found("T")) return {};
+    if (!dict.isDict("T")) throw dict.error("T", "expected a sub-dictionary { solver; preconditioner; tolerance; maxIter; }");
+    return readLinearSolverSettings(dict.subDict("T"));
+}
+
+}  // namespace
+
+template <int Dim>
+HeatConduction<Dim>::HeatConduction(const Simulation<Dim>& sim)
+    : options_(readHeatTransferOptions(sim.physics.heatTransfer)),
+      properties_(readThermalProperties(sim.caseDir, options_.freeSurface)),
+      solverSettings_(readHeatSolverSettings(sim.caseDir)),
+      phaseChangeOn_(sim.physics.phaseChange.on),
+      neighboursMayChange_(sim.physics.flow.on),
+      timeStepFactor_(sim.schemes.timeStep.heat),
+      referenceSumF_(sim.freeSurface.referenceSumF()),
+      dx_(sim.dx)
+{
+    if (options_.scheme == HeatScheme::implicitEuler) solver_ = LinearSolver::create("T", solverSettings_);
+}
+
+template <int Dim>
+HeatConduction<Dim>::~HeatConduction() = default;
+
+template <int Dim>
+void HeatConduction<Dim>::registerFields(Simulation<Dim>& sim)
+{
+    temperature_ = sim.particles.addScalar("T");
+    // Per-particle capacity: volumeIntegrate's thermal energy sum m C T; written only when
+    // phase change makes it vary beyond the phase's constant.
+    capacity_ = sim.particles.addScalar("C", 0.0, phaseChangeOn_);
+    // Cumulative heat (J) that entered through the free surface at each particle.
+    surfaceHeat_ = sim.particles.addScalar("surfaceHeat");
+}
+
+template <int Dim>
+bool HeatConduction<Dim>::phasesChanged(const Simulation<Dim>& sim) const
+{
+    const auto& phase = sim.particles[sim.fields.phase];
+    return phase != cachedPhase_;
+}
+
+template <int Dim>
+void HeatConduction<Dim>::initialise(Simulation<Dim>& sim)
+{
+    const auto& T = sim.particles[temperature_];
+    for (std::size_t a = 0; a < T.size(); ++a)
+        if (!std::isfinite(T[a]))
+            throw Error("heatConduction: initial temperature of particle " + std::to_string(sim.particles.ids()[a]) +
+                        " is not finite");
+    rebuildWeights(sim);
+    updateSurfaceCoefficients(T);
+    updateGershgorin();
+}
+
+// SPEC.md sections 2-4: w_ab = V_b k_ab F_ab; Dirichlet: delta_a = gated deficiency
+// max(0, sum_b V_b F_ab - K_ref); Robin: delta_a = 2 |sum_b V_b grad_a W_ab| on gated particles.
+template <int Dim>
+void HeatConduction<Dim>::rebuildWeights(Simulation<Dim>& sim)
+{
+    Stopwatch watch;
+    const auto& P = sim.particles;
+    const auto& phase = P[sim.fields.phase];
+    const auto& rho = P[sim.fields.density];
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const std::size_t n = P.size();
+    auto& C = sim.particles[capacity_];
+
+    conductivity_.resize(n);
+    rhoC_.resize(n);
+    weightSum_.resize(n);
+    absWeightSum_.resize(n);
+    surfaceDelta_.resize(n);
+    surfaceAlpha_.resize(n);
+    surfaceBeta_.resize(n);
+    nextT_.resize(n);
+    weight_.resize(nl.pairs());
+
+    maxDiffusivity_ = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+        const PhaseThermal& props = properties_.phase(phase[a]);
+        conductivity_[a] = props.k;
+        // With phase change the capacity field belongs to the phase-change module.
+        if (!phaseChangeOn_) C[a] = props.C;
+        rhoC_[a] = rho[a] * C[a];
+        maxDiffusivity_ = std::max(maxDiffusivity_, props.k / rhoC_[a]);
+    }
+
+    const bool robin = options_.freeSurface == HeatFreeSurface::robin;
+    const auto& gate = sim.freeSurface.gate();
+    const auto& gatedDeficiency = sim.freeSurface.gatedDeficiency();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        const double ka = conductivity_[a];
+        double sum = 0, absSum = 0;
+        Vec<Dim> gradSum = Vec<Dim>::Zero();
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+            const int b = nl.neighbour[p];
+            const double w = V[b] * pairConductivity(ka, conductivity_[b]) * nl.F[p];
+            weight_[p] = w;
+            sum += w;
+            absSum += std::abs(w);
+            if (robin) gradSum += V[b] * nl.gradW[p];
+        }
+        weightSum_[a] = sum;
+        absWeightSum_[a] = absSum;
+        surfaceDelta_[a] = robin ? (gate[a] > 0 ? 2.0 * gradSum.norm() : 0.0) : gatedDeficiency[a];
+    }
+    cachedPhase_ = phase;
+    weightsBuilt_ = true;
+    valuesValid_ = false;
+    if (neighboursMayChange_) patternValid_ = false;  // the neighbour list was rebuilt
+    assemblySeconds_ += watch.seconds();
+}
+
+// The surface term of row a is -delta_a (alpha_a T_a + beta_a) (per unit volume).
+// Dirichlet (paper eq. 13): alpha = k_a + k0, beta = -alpha T0.
+// Robin (SPEC.md 4): q = hConv (T - T0) + eps sigma (T^4 - T0^4), radiation linearised about T^n.
+template <int Dim>
+void HeatConduction<Dim>::updateSurfaceCoefficients(const std::vector<double>& T)
+{
+    const std::size_t n = surfaceDelta_.size();
+    const double T0 = properties_.T0;
+    if (options_.freeSurface == HeatFreeSurface::dirichlet) {
+        for (std::size_t a = 0; a < n; ++a) {
+            const double alpha = conductivity_[a] + (properties_.k0 ? *properties_.k0 : conductivity_[a]);
+            surfaceAlpha_[a] = alpha;
+            surfaceBeta_[a] = -alpha * T0;
+        }
+        return;
+    }
+    const double h = properties_.hConv;
+    const double es = properties_.emissivity * stefanBoltzmann;
+    const double T04 = T0 * T0 * T0 * T0;
+    for (std::size_t a = 0; a < n; ++a) {
+        const double Tn = T[a];
+        const double Tn3 = Tn * Tn * Tn;
+        surfaceAlpha_[a] = h + 4.0 * es * Tn3;
+        surfaceBeta_[a] = -h * T0 + es * (Tn3 * Tn - T04) - 4.0 * es * Tn3 * Tn;
+    }
+}
+
+// SPEC.md section 4: dt <= 2 / max_a sum_b |L_ab|, L the operator scaled by 1/(rho_a C_a),
+// diagonal |sum_b w_ab - delta_a alpha_a|, off-diagonals |w_ab|.
+template <int Dim>
+void HeatConduction<Dim>::updateGershgorin()
+{
+    double maxRow = 0;
+    const std::size_t n = rhoC_.size();
+#pragma omp parallel for schedule(static) reduction(max : maxRow)
+    for (std::size_t a = 0; a < n; ++a) {
+        const double row = (2.0 * absWeightSum_[a] + surfaceDelta_[a] * surfaceAlpha_[a]) / rhoC_[a];
+        maxRow = std::max(maxRow, row);
+    }
+    gershgorinDeltaT_ = maxRow > 0 ? 2.0 / maxRow : std::numeric_limits<double>::infinity();
+}
+
+template <int Dim>
+void HeatConduction<Dim>::preStep(Simulation<Dim>& sim)
+{
+    if (!weightsBuilt_ || neighboursMayChange_ || phasesChanged(sim)) rebuildWeights(sim);
+    if (phaseChangeOn_) {
+        // The capacity may follow latent heat: refresh rho C.
+        const auto& C = sim.particles[capacity_];
+        const auto& rho = sim.particles[sim.fields.density];
+        for (std::size_t a = 0; a < rhoC_.size(); ++a) rhoC_[a] = rho[a] * C[a];
+        valuesValid_ = false;
+    }
+    const bool radiation = options_.freeSurface == HeatFreeSurface::robin && properties_.emissivity > 0;
+    if (radiation || !valuesValid_) updateSurfaceCoefficients(sim.particles[temperature_]);
+    if (radiation) valuesValid_ = false;
+    if (options_.scheme == HeatScheme::explicitEuler) updateGershgorin();
+    solvedThisStep_ = false;
+}
+
+template <int Dim>
+TimeStepLimit HeatConduction<Dim>::maxDeltaT(const Simulation<Dim>&) const
+{
+    if (options_.scheme == HeatScheme::implicitEuler) return {};
+    return {timeStepFactor_ * gershgorinDeltaT_, "heat"};
+}
+
+template <int Dim>
+void HeatConduction<Dim>::heat(Simulation<Dim>& sim, double dt)
+{
+    if (options_.scheme == HeatScheme::explicitEuler)
+        explicitStep(sim, dt);
+    else
+        implicitStep(sim, dt);
+}
+
+// Forward Euler, one CSR sweep over the precomputed weights (paper eq. 13):
+// T_a += dt/(rho_a C_a) [sum_b w_ab (T_a - T_b) - delta_a (alpha_a T_a + beta_a)].
+template <int Dim>
+void HeatConduction<Dim>::explicitStep(Simulation<Dim>& sim, double dt)
+{
+    Stopwatch watch;
+    auto& T = sim.particles[temperature_];
+    auto& Q = sim.particles[surfaceHeat_];
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const std::size_t n = T.size();
+    const std::int64_t* offset = nl.offset.data();
+    const int* neighbour = nl.neighbour.data();
+    const double* w = weight_.data();
+    const double* Told = T.data();
+    double* Tnew = nextT_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        double coupled = 0;
+        for (auto p = offset[a]; p < offset[a + 1]; ++p) coupled += w[p] * Told[neighbour[p]];
+        const double Ta = Told[a];
+        const double surface = -surfaceDelta_[a] * (surfaceAlpha_[a] * Ta + surfaceBeta_[a]);
+        Tnew[a] = Ta + dt / rhoC_[a] * (weightSum_[a] * Ta - coupled + surface);
+        Q[a] += dt * V[a] * surface;
+    }
+    T.swap(nextT_);
+    updateSeconds_ += watch.seconds();
+}
+
+// The column-major pattern of the symmetric matrix: column a holds row a's neighbours and
+// the diagonal, rows ascending; pairSlot_/diagonalSlot_ map each term to its value slot.
+template <int Dim>
+void HeatConduction<Dim>::buildMatrixPattern(const Simulation<Dim>& sim)
+{
+    const auto& nl = sim.neighbours;
+    const std::size_t n = nl.particles();
+    const std::int64_t nnz = static_cast<std::int64_t>(nl.pairs() + n);
+    matrix_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    matrix_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int* outer = matrix_.outerIndexPtr();
+    int* inner = matrix_.innerIndexPtr();
+    pairSlot_.resize(nl.pairs());
+    diagonalSlot_.resize(n);
+    outer[0] = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto begin = nl.offset[a], end = nl.offset[a + 1];
+        columnScratch_.clear();
+        columnScratch_.emplace_back(static_cast<int>(a), -1);
+        for (auto p = begin; p < end; ++p) columnScratch_.emplace_back(nl.neighbour[p], p);
+        std::sort(columnScratch_.begin(), columnScratch_.end());
+        const std::int64_t first = begin + static_cast<std::int64_t>(a);
+        for (std::size_t i = 0; i < columnScratch_.size(); ++i) {
+            const std::int64_t slot = first + static_cast<std::int64_t>(i);
+            inner[slot] = columnScratch_[i].first;
+            if (columnScratch_[i].second < 0)
+                diagonalSlot_[a] = slot;
+            else
+                pairSlot_[columnScratch_[i].second] = slot;
+        }
+        outer[a + 1] = static_cast<int>(first + static_cast<std::int64_t>(columnScratch_.size()));
+    }
+    patternValid_ = true;
+    patternChanged_ = true;
+}
+
+// Backward Euler on the same operator, rows scaled by V_a (symmetric positive definite):
+// (m_a C_a/dt - V_a sum_b w_ab + V_a delta_a alpha_a) T_a + sum_b V_a w_ab T_b
+//   = m_a C_a/dt T^n_a - V_a delta_a beta_a.
+template <int Dim>
+void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
+{
+    Stopwatch watch;
+    auto& T = sim.particles[temperature_];
+    auto& Q = sim.particles[surfaceHeat_];
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const std::size_t n = T.size();
+    if (!patternValid_) buildMatrixPattern(sim);
+    const bool recompute = !valuesValid_ || dt != matrixDeltaT_ || patternChanged_;
+    if (recompute) {
+        double* values = matrix_.valuePtr();
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) {
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) values[pairSlot_[p]] = V[a] * weight_[p];
+            values[diagonalSlot_[a]] =
+                V[a] * (rhoC_[a] / dt - weightSum_[a] + surfaceDelta_[a] * surfaceAlpha_[a]);
+        }
+    }
+    rhs_.resize(static_cast<Eigen::Index>(n));
+    solution_.resize(static_cast<Eigen::Index>(n));
+    for (std::size_t a = 0; a < n; ++a) {
+        rhs_[a] = V[a] * (rhoC_[a] / dt * T[a] - surfaceDelta_[a] * surfaceBeta_[a]);
+        solution_[a] = T[a];  // warm start from T^n
+    }
+    assemblySeconds_ += watch.seconds();
+    watch.restart();
+    if (recompute) {
+        solver_->compute(matrix_, patternChanged_);
+        patternChanged_ = false;
+        valuesValid_ = true;
+        matrixDeltaT_ = dt;
+    }
+    lastReport_ = solver_->solve(rhs_, solution_);
+    solveSeconds_ += watch.seconds();
+    watch.restart();
+    for (std::size_t a = 0; a < n; ++a) {
+        const double Ta = solution_[a];
+        Q[a] += dt * V[a] * (-surfaceDelta_[a] * (surfaceAlpha_[a] * Ta + surfaceBeta_[a]));
+        T[a] = Ta;
+    }
+    ++solves_;
+    iterations_ += lastReport_.iterations;
+    solvedThisStep_ = true;
+    updateSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+std::string HeatConduction<Dim>::progress() const
+{
+    if (!solvedThisStep_) return {};
+    std::ostringstream o;
+    o << "T: " << lastReport_.iterations << " it, res " << std::setprecision(3) << lastReport_.residual;
+    return o.str();
+}
+
+template <int Dim>
+std::string HeatConduction<Dim>::timingSummary() const
+{
+    std::ostringstream o;
+    o << "  heat: weights/assembly " << fmt(assemblySeconds_, 4) << " s, update " << fmt(updateSeconds_, 4) << " s";
+    if (options_.scheme == HeatScheme::implicitEuler)
+        o << ", solve " << fmt(solveSeconds_, 4) << " s (" << solves_ << " solves, "
+          << fmt(solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0, 4)
+          << " iterations each, " << solver_->method() << ")";
+    o << '\n';
+    return o.str();
+}
+
+template <int Dim>
+void HeatConduction<Dim>::describe(Log& log) const
+{
+    const ThermalProperties& p = properties_;
+    std::ostringstream o;
+    o << "  heatTransfer         { scheme " << heatSchemeName(options_.scheme) << "; freeSurface "
+      << heatFreeSurfaceName(options_.freeSurface) << "; }\n";
+    o << "    solid              k " << fmt(p.solid.k) << " W/(m K); C " << fmt(p.solid.C) << " J/(kg K)\n";
+    o << "    liquid             k " << fmt(p.liquid.k) << " W/(m K); C " << fmt(p.liquid.C) << " J/(kg K)\n";
+    o << "    pair conductivity  harmonic mean 4 k_a k_b/(k_a + k_b) (= k_a + k_b where k is uniform)\n";
+    o << "    T0                 " << fmt(p.T0) << " K\n";
+    if (options_.freeSurface == HeatFreeSurface::dirichlet) {
+        o << "    k0                 " << (p.k0 ? fmt(*p.k0) + " W/(m K)" : std::string("the particle's k (pure Dirichlet)"))
+          << '\n';
+        o << "    surface term       (k_a + k0)(T_a - T0) times the gated kernel deficiency (paper eq. 13)\n";
+    } else {
+        o << "    hConv              " << fmt(p.hConv) << " W/(m^2 K)\n";
+        o << "    emissivity         " << fmt(p.emissivity) << (p.emissivity > 0 ? " (radiation linearised about T^n)" : "")
+          << '\n';
+        o << "    surface term       -q(T) delta_a, delta_a = 2 |sum_b V_b grad W_ab| on gated particles\n";
+    }
+    if (p.Tm) o << "    Tm                 " << fmt(*p.Tm) << " K\n";
+    if (p.L) o << "    L                  " << fmt(*p.L) << " J/kg\n";
+    if (p.dT) o << "    dT                 " << fmt(*p.dT) << " K\n";
+    o << "    K_ref            = " << fmt(referenceSumF_, 10) << " (lattice sum of V F; K_ref dx^2 = "
+      << fmt(referenceSumF_ * dx_ * dx_, 8) << ")\n";
+    o << "    max diffusivity  = " << fmt(maxDiffusivity_) << " m^2/s\n";
+    o << "    Gershgorin dt    = " << fmt(gershgorinDeltaT_) << " s (2 / max_a sum_b |L_ab|, deficiency diagonal included; "
+      << "= " << fmt(gershgorinDeltaT_ * maxDiffusivity_ / (dx_ * dx_), 5) << " dx^2/alpha)\n";
+    if (options_.scheme == HeatScheme::explicitEuler) {
+        const double dt = timeStepFactor_ * gershgorinDeltaT_;
+        o << "    heat dt limit    = " << fmt(dt) << " s (timeStep.heat " << fmt(timeStepFactor_)
+          << " x Gershgorin)\n";
+        o << "    Fourier per step = " << fmt(maxDiffusivity_ * dt / (dx_ * dx_), 5) << " (alpha dt/dx^2 at the limit)\n";
+    } else {
+        o << "    heat dt limit    = none (implicit; maxDeltaT and writeInterval bound dt)\n";
+        o << "    Fourier per step = " << fmt(maxDiffusivity_ / (dx_ * dx_), 5) << " x dt\n";
+        o << "    linear solver      T { solver " << solverSettings_.solver << "; preconditioner "
+          << solverSettings_.preconditioner << "; tolerance " << fmt(solverSettings_.tolerance) << "; maxIter "
+          << solverSettings_.maxIter << "; }\n";
+    }
+    log.stream() << o.str();
+}
+
+template class HeatConduction<2>;
+template class HeatConduction<3>;
+
+}  // namespace spherule

@@ -1,0 +1,102 @@
+#pragma once
+// Heat conduction (paper eq. 12-13; SPEC.md sections 2-4): the Cleary-Monaghan/Brookshaw
+// operator with the harmonic-mean conductivity, and at the free surface either the
+// kernel-deficiency Dirichlet term (ambient T0, k0) or a Robin flux (convection and
+// radiation through the surface delta). Forward Euler with the Gershgorin limit of the
+// assembled operator, or backward Euler through the linear-solver framework.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "linearSolvers/LinearSolver.hpp"
+#include "physics/PhysicsModule.hpp"
+#include "physics/heatConduction/ThermalProperties.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class HeatConduction : public PhysicsModule<Dim> {
+public:
+    // Reads the heatTransfer options, constant/thermophysicalProperties and (implicit) the
+    // `T` sub-dictionary of system/sphSolution; every input error is thrown here.
+    explicit HeatConduction(const Simulation<Dim>& sim);
+    ~HeatConduction() override;
+
+    std::string name() const override { return "heatConduction"; }
+    void registerFields(Simulation<Dim>& sim) override;
+    void initialise(Simulation<Dim>& sim) override;
+    void describe(Log& log) const override;
+    void preStep(Simulation<Dim>& sim) override;
+    TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const override;
+    void heat(Simulation<Dim>& sim, double dt) override;
+    std::string progress() const override;
+    std::string timingSummary() const override;
+
+    // The Gershgorin bound 2 / max_a sum_b |L_ab| of the current operator (before the
+    // timeStep.heat factor), for tests and the log.
+    double gershgorinDeltaT() const { return gershgorinDeltaT_; }
+    const HeatTransferOptions& options() const { return options_; }
+    const ThermalProperties& properties() const { return properties_; }
+
+private:
+    // Pair conductance weights w_ab = V_b k_ab F_ab (<= 0), their row sums, the surface
+    // coefficients delta_a and row scalings: rebuilt when neighbours, volumes or phases change.
+    void rebuildWeights(Simulation<Dim>& sim);
+    // alpha_a, beta_a of the surface term -delta_a (alpha_a T_a + beta_a), linearised about T^n.
+    void updateSurfaceCoefficients(const std::vector<double>& T);
+    void updateGershgorin();
+    void explicitStep(Simulation<Dim>& sim, double dt);
+    void implicitStep(Simulation<Dim>& sim, double dt);
+    void buildMatrixPattern(const Simulation<Dim>& sim);
+    bool phasesChanged(const Simulation<Dim>& sim) const;
+
+    HeatTransferOptions options_;
+    ThermalProperties properties_;
+    LinearSolverSettings solverSettings_;
+    bool phaseChangeOn_ = false;
+    bool neighboursMayChange_ = false;  // flow moves particles: rebuild weights every step
+    double timeStepFactor_ = 1.0;
+    double referenceSumF_ = 0;  // K_ref
+    double dx_ = 0;
+    int dimension_ = Dim;
+
+    ScalarField temperature_, capacity_, surfaceHeat_;
+
+    // Per particle.
+    std::vector<double> conductivity_;   // k_a from the phase
+    std::vector<double> rhoC_;           // rho_a C_a
+    std::vector<double> weightSum_;      // sum_b w_ab
+    std::vector<double> absWeightSum_;   // sum_b |w_ab|
+    std::vector<double> surfaceDelta_;   // gated deficiency (Dirichlet) or delta_a (Robin)
+    std::vector<double> surfaceAlpha_, surfaceBeta_;
+    std::vector<double> nextT_;
+    std::vector<std::int64_t> cachedPhase_;
+    // Per pair (CSR of the neighbour list).
+    std::vector<double> weight_;
+
+    bool weightsBuilt_ = false;
+    double gershgorinDeltaT_ = 0;
+    double maxDiffusivity_ = 0;
+
+    // Implicit scheme: the matrix row-scaled by V_a (SPD), its pattern kept while the
+    // neighbours do not change, the slot of each pair and diagonal in its value array.
+    std::unique_ptr<LinearSolver> solver_;
+    SparseMatrix matrix_;
+    std::vector<std::int64_t> pairSlot_;
+    std::vector<std::int64_t> diagonalSlot_;
+    bool patternValid_ = false, patternChanged_ = true, valuesValid_ = false;
+    double matrixDeltaT_ = 0;
+    Eigen::VectorXd rhs_, solution_;
+    std::vector<std::pair<int, std::int64_t>> columnScratch_;
+    SolveReport lastReport_;
+    bool solvedThisStep_ = false;
+
+    // Timing and counters.
+    double assemblySeconds_ = 0, updateSeconds_ = 0, solveSeconds_ = 0;
+    long long solves_ = 0, iterations_ = 0;
+};
+
+extern template class HeatConduction<2>;
+extern template class HeatConduction<3>;
+
+}  // namespace spherule
