@@ -11,6 +11,7 @@
 // one-thread run is the steadier measure, and the cap applies to it.
 //
 // Usage: bench_linearSolvers [--out FILE.csv] [--openmp FILE.csv] [--cap SECONDS] [--quick]
+//                            [--stencils NAME,NAME,...]   (2D_5point 2D_radius3 3D_7point 3D_radius2)
 #include <omp.h>
 
 #include <ctime>
@@ -225,14 +226,17 @@ int main(int argc, char** argv)
     std::string openMpOut;
     double cap = 60;
     bool quick = false;
+    std::string only;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--out" && i + 1 < argc) out = argv[++i];
         else if (arg == "--openmp" && i + 1 < argc) openMpOut = argv[++i];
         else if (arg == "--cap" && i + 1 < argc) cap = std::stod(argv[++i]);
         else if (arg == "--quick") quick = true;
+        else if (arg == "--stencils" && i + 1 < argc) only = std::string(",") + argv[++i] + ",";
         else {
-            std::cerr << "usage: bench_linearSolvers [--out FILE.csv] [--openmp FILE.csv] [--cap SECONDS] [--quick]\n";
+            std::cerr << "usage: bench_linearSolvers [--out FILE.csv] [--openmp FILE.csv] [--cap SECONDS] [--quick] "
+                         "[--stencils NAME,...]\n";
             return 1;
         }
     }
@@ -247,10 +251,13 @@ int main(int argc, char** argv)
         return 0;
     }
 
-    const std::vector<Stencil> stencils{{"2D_5point", 2, 1, {100, 316, 1000}},
-                                        {"2D_radius3", 2, 3, {100, 316, 1000}},
-                                        {"3D_7point", 3, 1, {22, 46}},
-                                        {"3D_radius2", 3, 2, {22, 46}}};
+    const std::vector<Stencil> all{{"2D_5point", 2, 1, {100, 316, 1000}},
+                                   {"2D_radius3", 2, 3, {100, 316, 1000}},
+                                   {"3D_7point", 3, 1, {22, 46}},
+                                   {"3D_radius2", 3, 2, {22, 46}}};
+    std::vector<Stencil> stencils;
+    for (const Stencil& stencil : all)
+        if (only.empty() || only.find("," + stencil.name + ",") != std::string::npos) stencils.push_back(stencil);
     const std::vector<Method> methods{{"CG", "jacobi"},       {"CG", "incompleteCholesky"}, {"CG", "none"},
                                       {"BiCGSTAB", "ILUT"},   {"BiCGSTAB", "jacobi"},       {"BiCGSTAB", "none"},
                                       {"CHOLMOD", "none"},    {"UMFPACK", "none"}};

@@ -389,7 +389,7 @@ void markOrigin(Dictionary& dict, const std::string& origin)
 constexpr int maxDictionaryDepth = 100;
 constexpr std::size_t maxListDepth = 1000;
 constexpr std::size_t maxIncludeDepth = 32;
-constexpr std::size_t maxValueTokens = 1'000'000;   // stops macro doubling from exhausting memory
+constexpr std::size_t maxValueTokens = 200'000;  // stops macro doubling from exhausting memory
 
 // ---------------------------------------------------------------------------------------
 // Parser
@@ -588,14 +588,13 @@ private:
                     if (haveValue || !stack.empty() || !following.is(';'))
                         throw Error(where, path, "$" + t.text + " is a dictionary: it can only be the whole value (keyword $" +
                                                      t.text + ";)");
-                    const RawToken semicolon = lexer.next();
+                    lexer.next();  // the ';'
                     e.dict = *m.dict;
                     rebase(*e.dict, path);
                     markOrigin(*e.dict, "$" + t.text);
                     e.valueBegin = t.begin;
                     e.valueEnd = t.end;
                     e.dict->impl().where = e.where;
-                    (void)semicolon;
                     return;
                 }
                 if (e.tokens.size() + m.tokens.size() > maxValueTokens)

@@ -2,14 +2,11 @@
 #include <cmath>
 #include <string>
 
-#include <cstdio>
-#include <ctime>
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
 
 #include "core/Error.hpp"
-static double cpuNow(){timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID,&t); return t.tv_sec+1e-9*t.tv_nsec;}
 #include "neighbours/NeighbourList.hpp"
 
 namespace spherule {
@@ -109,11 +106,8 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
     }
     if (!(eta2 >= 0)) throw Error("neighbour list: eta^2 must be non-negative");
 
-    double T0 = cpuNow();
     cellList.build(x, support, domain);
-    double T1 = cpuNow();
     const int n = static_cast<int>(x.size());
-    const int numCells = static_cast<int>(cellList.numCells());
     const std::vector<int>& cellStart = cellList.cellStart;
     const std::vector<int>& sorted = cellList.particleInCell;
 
@@ -124,24 +118,22 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < n; ++k) sortedX_[k] = x[sorted[k]];
 
-    double T2 = cpuNow();
-    // Pass 1: count the neighbours of every particle, walking cells for locality.
-#pragma omp parallel for schedule(dynamic, 64)
-    for (int cell = 0; cell < numCells; ++cell) {
-        for (int ka = cellStart[cell]; ka < cellStart[cell + 1]; ++ka) {
-            const Vec<Dim> xa = sortedX_[ka];
-            int count = 0;
-            forEachAdjacentCell<Dim>(cellList, cell, [&](int other) {
-                for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
-                    if (kb == ka) continue;
-                    if (domain.separation(xa, sortedX_[kb]).squaredNorm() < support2) ++count;
-                }
-            });
-            rowCount_[sorted[ka]] = count;
-        }
+    // Pass 1: count the neighbours of every particle. Rows are walked in particle order so
+    // that the writes (here and in pass 2) stream; on a set in cell order
+    // (CellList::cellOrder) the reads of the adjacent cells stream too.
+#pragma omp parallel for schedule(dynamic, 256)
+    for (int a = 0; a < n; ++a) {
+        const Vec<Dim> xa = x[a];
+        int count = 0;
+        forEachAdjacentCell<Dim>(cellList, cellList.cellOfParticle[a], [&](int other) {
+            for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
+                if (sorted[kb] == a) continue;
+                if (domain.separation(xa, sortedX_[kb]).squaredNorm() < support2) ++count;
+            }
+        });
+        rowCount_[a] = count;
     }
 
-    double T3 = cpuNow();
     offset[0] = 0;
     for (int a = 0; a < n; ++a) offset[a + 1] = offset[a] + rowCount_[a];
     const std::size_t total = static_cast<std::size_t>(offset[n]);
@@ -152,48 +144,43 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
     resizePairArray(gradW, total);
     resizePairArray(F, total);
 
-    double T4 = cpuNow();
     // Pass 2: fill each row (written by one thread only) sorted by neighbour index, so the
     // output does not depend on the cell layout, and cache the pair terms (SPEC.md section 0).
-#pragma omp parallel for schedule(dynamic, 64)
-    for (int cell = 0; cell < numCells; ++cell) {
-        for (int ka = cellStart[cell]; ka < cellStart[cell + 1]; ++ka) {
-            const int a = sorted[ka];
-            const Vec<Dim> xa = sortedX_[ka];
-            const std::int64_t begin = offset[a], end = offset[a + 1];
-            std::int64_t slot = begin;
-            forEachAdjacentCell<Dim>(cellList, cell, [&](int other) {
-                for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
-                    if (kb == ka) continue;
-                    const Vec<Dim> d = domain.separation(xa, sortedX_[kb]);
-                    if (d.squaredNorm() < support2) {
-                        neighbour[slot] = sorted[kb];
-                        rab[slot] = d;
-                        ++slot;
-                    }
+#pragma omp parallel for schedule(dynamic, 256)
+    for (int a = 0; a < n; ++a) {
+        const Vec<Dim> xa = x[a];
+        const std::int64_t begin = offset[a], end = offset[a + 1];
+        std::int64_t slot = begin;
+        forEachAdjacentCell<Dim>(cellList, cellList.cellOfParticle[a], [&](int other) {
+            for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
+                const int b = sorted[kb];
+                if (b == a) continue;
+                const Vec<Dim> d = domain.separation(xa, sortedX_[kb]);
+                if (d.squaredNorm() < support2) {
+                    neighbour[slot] = b;
+                    rab[slot] = d;
+                    ++slot;
                 }
-            });
-            // Already sorted when the particles are in cell order; otherwise sort and redo
-            // r_ab (bit-identical: the same separation of the same two positions).
-            if (!std::is_sorted(neighbour.begin() + begin, neighbour.begin() + end)) {
-                std::sort(neighbour.begin() + begin, neighbour.begin() + end);
-                for (std::int64_t p = begin; p < end; ++p) rab[p] = domain.separation(xa, x[neighbour[p]]);
             }
-            for (std::int64_t p = begin; p < end; ++p) {
-                const double dist = rab[p].norm();
-                double w = 0, dW = 0;
-                kernel.evaluate(dist, w, dW);
-                r[p] = dist;
-                W[p] = w;
-                // a != b pairs may still coincide: the gradient of a radial kernel vanishes there.
-                gradW[p] = dist > 0 ? Vec<Dim>(rab[p] * (dW / dist)) : Vec<Dim>::Zero();
-                const double denominator = dist * dist + eta2;
-                F[p] = denominator > 0 ? dist * dW / denominator : 0.0;
-            }
+        });
+        // Already sorted when the particles are in cell order; otherwise sort and redo
+        // r_ab (bit-identical: the same separation of the same two positions).
+        if (!std::is_sorted(neighbour.begin() + begin, neighbour.begin() + end)) {
+            std::sort(neighbour.begin() + begin, neighbour.begin() + end);
+            for (std::int64_t p = begin; p < end; ++p) rab[p] = domain.separation(xa, x[neighbour[p]]);
+        }
+        for (std::int64_t p = begin; p < end; ++p) {
+            const double dist = rab[p].norm();
+            double w = 0, dW = 0;
+            kernel.evaluate(dist, w, dW);
+            r[p] = dist;
+            W[p] = w;
+            // a != b pairs may still coincide: the gradient of a radial kernel vanishes there.
+            gradW[p] = dist > 0 ? Vec<Dim>(rab[p] * (dW / dist)) : Vec<Dim>::Zero();
+            const double denominator = dist * dist + eta2;
+            F[p] = denominator > 0 ? dist * dW / denominator : 0.0;
         }
     }
-    double T5 = cpuNow();
-    std::fprintf(stderr, "cells %.3f sortX %.3f pass1 %.3f prefix %.3f pass2 %.3f\n", T1-T0, T2-T1, T3-T2, T4-T3, T5-T4);
 }
 
 template <int Dim>

@@ -11,3 +11,4 @@ endfunction()
 
 spherule_python_test(badInput badInput/test_bad_input.py badInput)
 spherule_python_test(restartBasic restart/test_restart.py validation basic/blockAndDisc 0.5 1)
+spherule_python_test(runControl runControl/test_run_control.py validation)

@@ -27,6 +27,11 @@ void run(const std::filesystem::path& caseDir, const PhysicsProperties& physics)
 
     generateParticles(sim, particleDict, rho, domain);
     sim.domain = makeDomainBox<Dim>(domain, sim.particles.positions(), sim.kernel.support());
+    // Store particles in cell order, so that neighbours sit close in memory (ids keep the
+    // lattice order).
+    CellList<Dim> cells;
+    cells.build(sim.particles.positions(), sim.kernel.support(), sim.domain);
+    sim.particles.reorder(cells.cellOrder());
     sim.updateNeighbours();
 
     // Nothing is written before every input has been read and checked.

@@ -218,7 +218,7 @@ TEST(DictionaryErrors, DeepNestingIsAnErrorNotACrash)
     std::string doubling = "m0 (1 1);\n";
     for (int i = 1; i <= 40; ++i)
         doubling += "m" + std::to_string(i) + " ($m" + std::to_string(i - 1) + " $m" + std::to_string(i - 1) + ");\n";
-    EXPECT_EQ(parseError(doubling), "f:19:11: m18: value too large after expanding $m17");
+    EXPECT_EQ(parseError(doubling), "f:17:11: m16: value too large after expanding $m15");
     EXPECT_EQ(parseError("a " + std::string(100000, '(')), "f:1:1003: a: lists nested too deeply");
     std::string dicts;
     for (int i = 0; i < 200; ++i) dicts += "d {";

@@ -1,1 +1,2 @@
-# unit tests: particles
+spherule_unit_test(test_particles ParticleSetTest.cpp)
+target_link_libraries(test_particles PRIVATE spherule_particles)
