@@ -207,8 +207,6 @@ void runOpenMpStudy(const std::vector<Stencil>& stencils, std::ostream& csv)
                     "CG+jacobi rowMajor copy Lower|Upper", rowMajor, A, b, copySeconds, threads, stencil.name, csv);
                 eigenRun<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, IncompleteCholesky>>(
                     "CG+IC colMajor Lower|Upper (transposed view)", A, A, b, 0, threads, stencil.name, csv);
-                eigenRun<Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper, IncompleteCholesky>>(
-                    "CG+IC rowMajor copy Lower|Upper", rowMajor, A, b, copySeconds, threads, stencil.name, csv);
                 eigenRun<Eigen::BiCGSTAB<SparseMatrix, Jacobi>>("BiCGSTAB+jacobi colMajor", A, A, b, 0, threads,
                                                                 stencil.name, csv);
                 eigenRun<Eigen::BiCGSTAB<RowMajorMatrix, Jacobi>>("BiCGSTAB+jacobi rowMajor copy", rowMajor, A, b,
@@ -244,8 +242,8 @@ int main(int argc, char** argv)
 
     if (!openMpOut.empty()) {
         std::ofstream csv(openMpOut);
-        const std::vector<Stencil> stencils{{"2D_5point", 2, 1, {316, 1000}},
-                                            {"2D_radius3", 2, 3, {316, 1000}},
+        const std::vector<Stencil> stencils{{"2D_radius3", 2, 3, {316}},
+                                            {"2D_5point", 2, 1, {1000}},
                                             {"3D_radius2", 3, 2, {46}}};
         runOpenMpStudy(quick ? std::vector<Stencil>{{"2D_radius3", 2, 3, {100}}} : stencils, csv);
         return 0;

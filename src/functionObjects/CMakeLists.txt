@@ -2,5 +2,6 @@ add_library(spherule_functionObjects
     FunctionObject.cpp
     FieldMinMax.cpp
     VolumeIntegrate.cpp
+    KineticEnergy.cpp
 )
 target_link_libraries(spherule_functionObjects PUBLIC spherule_particles spherule_neighbours spherule_io)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "functionObjects/FieldMinMax.hpp"
+#include "functionObjects/KineticEnergy.hpp"
 #include "functionObjects/VolumeIntegrate.hpp"
 
 namespace spherule {
@@ -56,7 +57,7 @@ std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Di
     std::vector<std::unique_ptr<FunctionObject<Dim>>> objects;
     if (!controlDict.found("functions")) return objects;
     const Dictionary& functions = controlDict.subDict("functions");
-    const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate"};
+    const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy"};
     for (const std::string& name : functions.keys()) {
         if (!functions.isDict(name)) throw functions.error(name, "expected a function-object sub-dictionary");
         const Dictionary& dict = functions.subDict(name);
@@ -66,6 +67,8 @@ std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Di
             objects.push_back(std::make_unique<FieldMinMax<Dim>>(name, dict, file, particles));
         else if (type == "volumeIntegrate")
             objects.push_back(std::make_unique<VolumeIntegrate<Dim>>(name, dict, file, particles));
+        else if (type == "kineticEnergy")
+            objects.push_back(std::make_unique<KineticEnergy<Dim>>(name, dict, file, particles));
     }
     return objects;
 }

@@ -1,6 +1,7 @@
 #include "io/DatWriter.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <system_error>
 
@@ -48,6 +49,11 @@ void appendPadded(std::string& line, const char* text, int width)
 
 DatWriter::DatWriter(fs::path file, std::vector<std::string> columns) : columns_(std::move(columns))
 {
+    // One word per column keeps the table readable by numpy.loadtxt, gnuplot and awk.
+    const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    for (const std::string& name : columns_)
+        if (name.empty() || std::any_of(name.begin(), name.end(), blank))
+            throw fileError(file, "column name '" + name + "' is empty or contains white space");
     if (const fs::path parent = file.parent_path(); !parent.empty()) {
         std::error_code ec;
         fs::create_directories(parent, ec);

@@ -16,7 +16,8 @@ public:
     // the same startTime directory) it is kept untouched and the table goes to
     // `<stem>_<startTime><ext>` beside it, startTime being the parent directory's name (as
     // OpenFOAM does), or `<stem>_<startTime>_2<ext>`, `_3`, ... if that exists too.
-    // Throws spherule::Error naming the file when it cannot be created.
+    // Column names are single words (no white space). Throws spherule::Error naming the
+    // file when a name is invalid or the file cannot be created.
     DatWriter(std::filesystem::path file, std::vector<std::string> columns);
 
     // One row: time (%.12g) and one value per column (%.10g). Throws spherule::Error if the

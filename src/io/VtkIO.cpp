@@ -348,7 +348,8 @@ void checkDataArrays(vtkXMLDataElement* element, const fs::path& file)
                 if (c < 1 || c > 1000) throw fileError(file, what + " has an invalid NumberOfComponents");
             }
             if (const char* tuples = child->GetAttribute("NumberOfTuples"))
-                if (parseInteger(tuples).value_or(-1) < 0) throw fileError(file, what + " has an invalid NumberOfTuples");
+                if (parseInteger(tuples).value_or(-1) < 0)
+                    throw fileError(file, what + " has an invalid NumberOfTuples");
         }
         checkDataArrays(child, file);
     }
@@ -505,6 +506,9 @@ void writeVtu(const PointTable& table, const fs::path& file, bool binary)
             writer->SetDataModeToAppended();
             writer->EncodeAppendedDataOff();  // raw bytes, not base64
             writer->SetCompressorTypeToZLib();
+            // Level 1: a third less CPU than VTK's default 5 for files 1% larger (measured on
+            // 1e6 particles with 8 scalar fields).
+            writer->SetCompressionLevel(1);
             writer->SetHeaderTypeToUInt64();  // blocks beyond 4 GiB
             messages->observe(writer->GetCompressor());
         } else {

@@ -17,18 +17,35 @@ void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& writer);
 
 // `binary` false writes ASCII (writeFormat ascii). Round trip readVtu(writeVtu(t)) is bit-exact.
+// Binary: appended raw, zlib (level 1), UInt64 headers; points and real arrays Float64,
+// integer arrays Int64, field data Float64; one VTK_VERTEX cell per point.
+// ASCII (VTK 9.1): values are printed shortest-round-trip, so exact except that -0.0 comes
+// back as +0.0; and a 3-component array whose norm overflows (|v| > ~1e154, inf) makes
+// VTK's own reader reject the file. Restart files are binary.
+// Throws spherule::Error naming `file` for an inconsistent table (array sizes, duplicate
+// names) or when the file cannot be written.
 void writeVtu(const PointTable& table, const std::filesystem::path& file, bool binary = true);
+
+// Every point array keeps its name and component count; Float64 and Float32 arrays become
+// real (Float32 widened exactly), every integer type becomes Int64 (UInt64 beyond Int64
+// max is an error); string point arrays are an error. Field data: each numeric array of
+// exactly one value becomes a fieldData entry; other field arrays are skipped.
+// A missing, truncated or corrupt file throws one spherule::Error naming it; VTK prints
+// nothing (its messages are collected into the error).
 PointTable readVtu(const std::filesystem::path& file);
 
 // The ParaView collection at the case root: <case>.pvd listing (time, relative file).
 class PvdSeries {
 public:
     explicit PvdSeries(std::filesystem::path file);
-    // Reads an existing collection (restart), keeping entries with time <= upTo.
+    // Reads an existing collection (restart), keeping entries with time <= upTo. Replaces
+    // the current entries; a missing file loads as empty; a malformed one throws
+    // spherule::Error naming it.
     void load(double upTo);
     void add(double time, const std::string& relativeFile);  // replaces an equal time
     void remove(double time);                                 // purgeWrite
-    void write() const;                                       // atomically
+    // Atomically; times printed shortest-round-trip, so load() gives back the same doubles.
+    void write() const;
     const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
 
 private:

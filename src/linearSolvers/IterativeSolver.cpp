@@ -35,7 +35,12 @@ template <class Preconditioner>
 using ConjugateGradient = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>;
 template <class Preconditioner>
 using BiCGSTAB = Eigen::BiCGSTAB<SparseMatrix, Preconditioner>;
-using IncompleteCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>;
+// Natural ordering: particles are sorted by cell (ParticleSet), so the natural order is a
+// lattice-like one, for which IC converges in half the iterations of Eigen's default AMD
+// ordering, and the triangular solves keep their memory locality (5-point, N = 1e5: 167
+// against 335 iterations, 0.6 against 1.5 s CPU; N = 1e6: 484 against 1079 iterations, 16
+// against 191 s; bench/linearSolvers).
+using IncompleteCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
 template <class EigenSolver>
 class IterativeSolver final : public LinearSolver {

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cstdint>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -109,9 +111,38 @@ int CellList<Dim>::linearIndex(const std::array<int, Dim>& i) const {
     return c;
 }
 
+namespace {
+
+// Spreads the low 21 (3D) or 32 (2D) bits of v so that Dim keys interleave (Morton / Z order).
+std::uint64_t spreadBits(std::uint64_t v, int dim) {
+    std::uint64_t result = 0;
+    const int bits = dim == 2 ? 32 : 21;
+    for (int b = 0; b < bits; ++b) result |= ((v >> b) & 1u) << (dim * b);
+    return result;
+}
+
+}  // namespace
+
 template <int Dim>
 std::vector<Index> CellList<Dim>::cellOrder() const {
-    return std::vector<Index>(particleInCell.begin(), particleInCell.end());
+    // Cells in Morton (Z) order, particles by index inside a cell: the cells adjacent to any
+    // cell then lie close in memory at every scale, where the grid's row order would put
+    // the neighbouring planes of a large 3D grid out of cache. O(N log N), called rarely.
+    const std::size_t n = particleInCell.size();
+    std::vector<std::pair<std::uint64_t, int>> keyed(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        int rest = cellOfParticle[i];
+        std::uint64_t key = 0;
+        for (int d = 0; d < Dim; ++d) {
+            key |= spreadBits(static_cast<std::uint64_t>(rest % cells[d]), Dim) << d;
+            rest /= cells[d];
+        }
+        keyed[i] = {key, static_cast<int>(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<Index> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
+    return order;
 }
 
 template <int Dim>

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -31,9 +32,10 @@ int adjacentCells(int i, int cells, bool periodic, std::array<int, 3>& out) {
     return count;
 }
 
-// Calls visit(cell) for the cells adjacent to `cell` (itself included, 3^Dim at most), in
-// increasing linear index: on a particle set in cell order (CellList::cellOrder) the
-// neighbours of a row then come out sorted by index, and the row needs no sort.
+// Calls visit(cell) for the non-empty cells adjacent to `cell` (itself included, 3^Dim at
+// most) in increasing order of their first particle: on a particle set in cell order
+// (CellList::cellOrder) every cell is a contiguous index range, so the neighbours of a row
+// then come out sorted by index and the row needs no sort.
 template <int Dim, class Visit>
 void forEachAdjacentCell(const CellList<Dim>& cellList, int cell, Visit&& visit) {
     std::array<int, Dim> index{};
@@ -44,19 +46,27 @@ void forEachAdjacentCell(const CellList<Dim>& cellList, int cell, Visit&& visit)
     }
     std::array<std::array<int, 3>, Dim> adjacent{};
     std::array<int, Dim> count{};
-    for (int d = 0; d < Dim; ++d) {
+    for (int d = 0; d < Dim; ++d)
         count[d] = adjacentCells(index[d], cellList.cells[d], cellList.periodic[d], adjacent[d]);
-        std::sort(adjacent[d].begin(), adjacent[d].begin() + count[d]);  // wrapped cells come first
-    }
+    std::array<std::pair<int, int>, 27> stencil{};  // (first particle, cell)
+    int size = 0;
+    const auto add = [&](int other) {
+        const int begin = cellList.cellStart[other];
+        if (begin < cellList.cellStart[other + 1]) stencil[size++] = {cellList.particleInCell[begin], other};
+    };
     if constexpr (Dim == 2) {
         for (int j = 0; j < count[1]; ++j)
-            for (int i = 0; i < count[0]; ++i) visit(cellList.linearIndex({adjacent[0][i], adjacent[1][j]}));
+            for (int i = 0; i < count[0]; ++i) add(cellList.linearIndex({adjacent[0][i], adjacent[1][j]}));
     } else {
         for (int k = 0; k < count[2]; ++k)
             for (int j = 0; j < count[1]; ++j)
                 for (int i = 0; i < count[0]; ++i)
-                    visit(cellList.linearIndex({adjacent[0][i], adjacent[1][j], adjacent[2][k]}));
+                    add(cellList.linearIndex({adjacent[0][i], adjacent[1][j], adjacent[2][k]}));
     }
+    // Insertion sort: at most 27 entries, usually nearly ordered.
+    for (int i = 1; i < size; ++i)
+        for (int j = i; j > 0 && stencil[j].first < stencil[j - 1].first; --j) std::swap(stencil[j], stencil[j - 1]);
+    for (int i = 0; i < size; ++i) visit(stencil[i].second);
 }
 
 // The smallest t with sqrt(t) >= support, so that the test r^2 < t is exactly r < support
@@ -71,7 +81,7 @@ double squaredCutoff(double support) {
 // Resize a pair array without preserving its contents (every entry is rewritten). On growth,
 // allocate with 1/8 slack so a slowly growing pair count does not reallocate at every build,
 // and ask for transparent huge pages before first touch: the pair arrays reach gigabytes, and
-// with 4 KiB pages the first build is dominated by page faults and every build by TLB misses.
+// with 4 KiB pages the first build is dominated by page faults (and later ones pay TLB misses).
 template <class T>
 void resizePairArray(std::vector<T>& v, std::size_t n) {
     if (n > v.capacity()) {

@@ -5,5 +5,10 @@ add_library(spherule_physics
     StateIO.cpp
     heatConduction/ThermalProperties.cpp
     heatConduction/HeatConduction.cpp
+    flow/FlowSettings.cpp
+    flow/PairMatrix.cpp
+    flow/Viscosity.cpp
+    flow/PressureProjection.cpp
+    flow/FlowModule.cpp
 )
 target_link_libraries(spherule_physics PUBLIC spherule_operators spherule_linearSolvers spherule_io)

@@ -1,5 +1,6 @@
 #include "physics/Modules.hpp"
 
+#include "physics/flow/FlowModule.hpp"
 #include "physics/heatConduction/HeatConduction.hpp"
 
 namespace spherule {
@@ -17,9 +18,9 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
     };
     if (p.heatTransfer.on) modules.push_back(std::make_unique<HeatConduction<Dim>>(sim));
     notYet(p.phaseChange, "phaseChange");
-    notYet(p.flow, "flow");
+    if (p.flow.on) modules.push_back(std::make_unique<FlowModule<Dim>>(sim));  // gravity included
     notYet(p.surfaceTension, "surfaceTension");
-    notYet(p.gravity, "gravity");
+    if (p.gravity.on && !p.flow.on) throw Error(p.where, "gravity", "gravity needs flow on");
     return modules;
 }
 

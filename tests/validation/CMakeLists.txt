@@ -12,3 +12,12 @@ endfunction()
 spherule_python_test(badInput badInput/test_bad_input.py badInput)
 spherule_python_test(restartBasic restart/test_restart.py validation basic/blockAndDisc 0.5 1)
 spherule_python_test(runControl runControl/test_run_control.py validation)
+
+# Heat conduction (VALIDATION.md H1, H3; energy balance; input errors).
+spherule_python_test(heatSquare heat/test_square.py validation)
+spherule_python_test(heatSquareJitter heat/test_square_jitter.py validation)
+spherule_python_test(heatCube heat/test_cube.py validation)
+spherule_python_test(heatRobinDisc heat/test_robin.py validation 2)
+spherule_python_test(heatRobinBall heat/test_robin.py validation 3)
+spherule_python_test(heatEnergyBalance heat/test_energy_balance.py validation)
+spherule_python_test(heatBadInput heat/test_bad_input.py validation)

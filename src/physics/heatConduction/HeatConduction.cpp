@@ -13,6 +13,8 @@ namespace spherule {
 namespace {
 
 constexpr double stefanBoltzmann = 5.670374419e-8;  // W/(m^2 K^4)
+// Below this many particles a sweep is too short to repay starting threads.
+constexpr std::size_t parallelThreshold = 4096;
 
 std::string fmt(double v, int precision = 6)
 {
@@ -122,7 +124,7 @@ void HeatConduction<Dim>::rebuildWeights(Simulation<Dim>& sim)
     const bool robin = options_.freeSurface == HeatFreeSurface::robin;
     const auto& gate = sim.freeSurface.gate();
     const auto& gatedDeficiency = sim.freeSurface.gatedDeficiency();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
     for (std::size_t a = 0; a < n; ++a) {
         const double ka = conductivity_[a];
         double sum = 0, absSum = 0;
@@ -180,7 +182,7 @@ void HeatConduction<Dim>::updateGershgorin()
 {
     double maxRow = 0;
     const std::size_t n = rhoC_.size();
-#pragma omp parallel for schedule(static) reduction(max : maxRow)
+#pragma omp parallel for schedule(static) reduction(max : maxRow) if (n >= parallelThreshold)
     for (std::size_t a = 0; a < n; ++a) {
         const double row = (2.0 * absWeightSum_[a] + surfaceDelta_[a] * surfaceAlpha_[a]) / rhoC_[a];
         maxRow = std::max(maxRow, row);
@@ -238,7 +240,7 @@ void HeatConduction<Dim>::explicitStep(Simulation<Dim>& sim, double dt)
     const double* w = weight_.data();
     const double* Told = T.data();
     double* Tnew = nextT_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
     for (std::size_t a = 0; a < n; ++a) {
         double coupled = 0;
         for (auto p = offset[a]; p < offset[a + 1]; ++p) coupled += w[p] * Told[neighbour[p]];
@@ -300,10 +302,15 @@ void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
     const auto& V = sim.volume;
     const std::size_t n = T.size();
     if (!patternValid_) buildMatrixPattern(sim);
-    const bool recompute = !valuesValid_ || dt != matrixDeltaT_ || patternChanged_;
+    // A dt that differs from the factorised one by round-off only (steps fitted to write
+    // times) reuses the matrix: the step is then taken with the matrix's dt throughout,
+    // rhs and surface heat included, so the energy balance stays exact.
+    const bool sameDeltaT = valuesValid_ && std::abs(dt - matrixDeltaT_) <= 1e-9 * matrixDeltaT_;
+    const bool recompute = !sameDeltaT || patternChanged_;
+    if (!recompute) dt = matrixDeltaT_;
     if (recompute) {
         double* values = matrix_.valuePtr();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
         for (std::size_t a = 0; a < n; ++a) {
             for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) values[pairSlot_[p]] = V[a] * weight_[p];
             values[diagonalSlot_[a]] =
@@ -319,7 +326,10 @@ void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
     assemblySeconds_ += watch.seconds();
     watch.restart();
     if (recompute) {
+        Stopwatch computeWatch;
         solver_->compute(matrix_, patternChanged_);
+        ++computes_;
+        computeSeconds_ += computeWatch.seconds();
         patternChanged_ = false;
         valuesValid_ = true;
         matrixDeltaT_ = dt;
@@ -353,7 +363,8 @@ std::string HeatConduction<Dim>::timingSummary() const
     std::ostringstream o;
     o << "  heat: weights/assembly " << fmt(assemblySeconds_, 4) << " s, update " << fmt(updateSeconds_, 4) << " s";
     if (options_.scheme == HeatScheme::implicitEuler)
-        o << ", solve " << fmt(solveSeconds_, 4) << " s (" << solves_ << " solves, "
+        o << ", solve " << fmt(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << fmt(computeSeconds_, 4)
+          << " s; " << solves_ << " solves, "
           << fmt(solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0, 4)
           << " iterations each, " << solver_->method() << ")";
     o << '\n';

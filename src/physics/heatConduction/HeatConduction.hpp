@@ -93,7 +93,8 @@ private:
 
     // Timing and counters.
     double assemblySeconds_ = 0, updateSeconds_ = 0, solveSeconds_ = 0;
-    long long solves_ = 0, iterations_ = 0;
+    double computeSeconds_ = 0;
+    long long solves_ = 0, iterations_ = 0, computes_ = 0;
 };
 
 extern template class HeatConduction<2>;

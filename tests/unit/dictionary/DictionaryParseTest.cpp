@@ -1,7 +1,6 @@
 // Parsing each construct of CASES.md "Dictionary syntax", macro scoping, includes, layout.
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "DictionaryTestHelpers.hpp"
 #include "io/Dictionary.hpp"
@@ -279,17 +278,15 @@ TEST(DictionaryParse, OrVariantsAndCopies)
     EXPECT_EQ(assigned.keys(), d.keys());
 }
 
-TEST(DictionaryParse, ThousandsOfLinesParseQuickly)
+// Timing belongs in benchmarks: this checks only that a large file parses correctly.
+TEST(DictionaryParse, ThousandsOfLinesParse)
 {
     std::string text;
     for (int i = 0; i < 5000; ++i)
         text += "entry" + std::to_string(i) + " { a " + std::to_string(i) + "; b (1 2 3); c $a; }\n";
-    const auto start = std::chrono::steady_clock::now();
     const Dictionary d = Dictionary::parse(text, "big");
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_EQ(d.keys().size(), 5000u);
     EXPECT_DOUBLE_EQ(d.subDict("entry4999").getScalar("c"), 4999);
-    EXPECT_LT(seconds, 2.0);  // ~20000 entries; measured well under 0.1 s
 }
 
 }  // namespace

@@ -228,7 +228,7 @@ TEST(NeighbourList, IndependentOfThreadCountAndReusesStorage) {
     EXPECT_GT(two.memoryBytes(), two.pairs() * (sizeof(int) + 3 * sizeof(double)));
 }
 
-TEST(CellList, CellOrderIsAPermutationWalkingCellsInSequence) {
+TEST(CellList, CellOrderIsAPermutationWithEachCellContiguous) {
     const auto box = makeBox<2>(1.0, {true, false});
     const auto x = randomSet<2>(2000, box, 12);
     CellList<2> cells;
@@ -236,6 +236,13 @@ TEST(CellList, CellOrderIsAPermutationWalkingCellsInSequence) {
     EXPECT_GE(cells.cellWidth[0], 0.07);
     EXPECT_GE(cells.cellWidth[1], 0.07);
     EXPECT_NEAR(cells.cellWidth[0] * cells.cells[0], 1.0, 1e-12);  // the period divides evenly
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const int c = cells.cellOfParticle[i];
+        const auto begin = cells.particleInCell.begin() + cells.cellStart[c];
+        const auto end = cells.particleInCell.begin() + cells.cellStart[c + 1];
+        ASSERT_NE(std::find(begin, end, static_cast<int>(i)), end);
+        ASSERT_EQ(cells.linearIndex(cells.cellIndex(x[i])), c);
+    }
     const std::vector<Index> order = cells.cellOrder();
     ASSERT_EQ(order.size(), x.size());
     std::vector<Index> sorted = order;
@@ -243,21 +250,29 @@ TEST(CellList, CellOrderIsAPermutationWalkingCellsInSequence) {
     std::vector<Index> identity(x.size());
     std::iota(identity.begin(), identity.end(), 0);
     EXPECT_EQ(sorted, identity);
+    // Every cell is one run, by increasing index inside it.
+    std::vector<bool> finished(cells.numCells(), false);
     for (std::size_t k = 1; k < order.size(); ++k) {
         const int previous = cells.cellOfParticle[order[k - 1]], current = cells.cellOfParticle[order[k]];
-        ASSERT_LE(previous, current);
         if (previous == current) {
-            ASSERT_LT(order[k - 1], order[k]);  // stable inside a cell
+            ASSERT_LT(order[k - 1], order[k]);
+        } else {
+            finished[previous] = true;
+            ASSERT_FALSE(finished[current]) << "cell " << current << " split";
         }
     }
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const int c = cells.cellOfParticle[i];
-        ASSERT_GE(static_cast<int>(i), 0);
-        const auto begin = cells.particleInCell.begin() + cells.cellStart[c];
-        const auto end = cells.particleInCell.begin() + cells.cellStart[c + 1];
-        ASSERT_NE(std::find(begin, end, static_cast<int>(i)), end);
-        ASSERT_EQ(cells.linearIndex(cells.cellIndex(x[i])), c);
-    }
+}
+
+TEST(NeighbourList, ParticlesInCellOrderGiveTheSameLists) {
+    const auto box = makeBox<3>(1.0, {true, false, true});
+    const auto x = randomSet<3>(3000, box, 13);
+    const Kernel<3> kernel(KernelType::wendlandC4, 0.04);
+    CellList<3> cells;
+    cells.build(x, kernel.support(), box);
+    const std::vector<Index> order = cells.cellOrder();
+    std::vector<Vec<3>> reordered(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) reordered[i] = x[order[i]];
+    expectEqualsBruteForce<3>(reordered, kernel, box, 1e-8);
 }
 
 TEST(DomainBox, MinimumImageAndWrap) {

@@ -80,6 +80,14 @@ TEST(DatWriter, WrongNumberOfValuesThrows)
     EXPECT_THROW(dat.write(0, {1}), Error);
 }
 
+TEST(DatWriter, ColumnNamesMustBeSingleWords)
+{
+    ScratchDir dir;
+    EXPECT_THROW(DatWriter(dir / "a.dat", {"x", "two words"}), Error);
+    EXPECT_THROW(DatWriter(dir / "b.dat", {""}), Error);
+    EXPECT_FALSE(fs::exists(dir / "a.dat"));
+}
+
 TEST(DatWriter, UncreatableFileThrowsNamingIt)
 {
     ScratchDir dir;

@@ -94,7 +94,8 @@ TEST(PvdSeries, ReadsParaViewStyleFile)
     ScratchDir dir;
     std::ofstream(dir / "pv.pvd") << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
                                      "<Collection>\n<DataSet timestep=\"2\" file=\"b.vtu\"/>"
-                                     "<DataSet timestep=\"1e-3\" part=\"0\" file=\"a.vtu\"/>\n</Collection>\n</VTKFile>\n";
+                                     "<DataSet timestep=\"1e-3\" part=\"0\" file=\"a.vtu\"/>\n"
+                                     "</Collection>\n</VTKFile>\n";
     PvdSeries series(dir / "pv.pvd");
     series.load(100);
     EXPECT_EQ(series.entries(), (Entries{{1e-3, "a.vtu"}, {2, "b.vtu"}}));

@@ -1,0 +1,276 @@
+#include "physics/flow/FlowModule.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace spherule {
+
+namespace {
+std::string fmt(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s << std::setprecision(precision) << v;
+    return s.str();
+}
+
+constexpr int solidPhase = 0;
+}  // namespace
+
+template <int Dim>
+FlowModule<Dim>::FlowModule(const Simulation<Dim>& sim)
+    : settings_(readFlowSettings(sim.caseDir, sim.physics)),
+      factors_(sim.schemes.timeStep),
+      h_(sim.kernel.h()),
+      viscous_(settings_),
+      pressure_(settings_)
+{
+    for (int d = 0; d < 3; ++d) {
+        if (d >= Dim && settings_.g[d] != 0)
+            throw Error(SourceLocation{"constant/g", 0, 0}, "value", "a 2D case takes no z component of gravity");
+        gravityMagnitude_ += settings_.g[d] * settings_.g[d];
+    }
+    gravityMagnitude_ = std::sqrt(gravityMagnitude_);
+}
+
+template <int Dim>
+FlowModule<Dim>::~FlowModule() = default;
+
+template <int Dim>
+void FlowModule<Dim>::registerFields(Simulation<Dim>& sim)
+{
+    velocity_ = sim.particles.addVector("U");
+    pressureField_ = sim.particles.addScalar("p");
+}
+
+template <int Dim>
+void FlowModule<Dim>::updateProperties(const Simulation<Dim>& sim)
+{
+    const auto& phase = sim.particles[sim.fields.phase];
+    const std::size_t n = phase.size();
+    mu_.resize(n);
+    fixed_.resize(n);
+    anyFixed_ = false;
+    for (std::size_t a = 0; a < n; ++a) {
+        const bool solid = phase[a] == solidPhase;
+        mu_[a] = solid ? settings_.muSolid : settings_.muLiquid;
+        fixed_[a] = solid && settings_.solidMotion == SolidMotion::fixed;
+        anyFixed_ = anyFixed_ || fixed_[a];
+    }
+}
+
+template <int Dim>
+void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
+{
+    const auto& phase = sim.particles[sim.fields.phase];
+    const auto& U = sim.particles[velocity_];
+    const auto& p = sim.particles[pressureField_];
+    bool anySolid = false;
+    for (std::size_t a = 0; a < phase.size(); ++a) {
+        anySolid = anySolid || phase[a] == solidPhase;
+        if (!U[a].allFinite() || !std::isfinite(p[a]))
+            throw Error("flow: initial U or p of particle " + std::to_string(sim.particles.ids()[a]) + " is not finite");
+    }
+    if (anySolid && settings_.solidMotion != SolidMotion::fixed) {
+        const SourceLocation where = settings_.physicsWhere;
+        throw Error(where, "flow.solidMotion",
+                    "solid particles with solidMotion " + solidMotionName(settings_.solidMotion) +
+                        " are not available in this version of Spherule yet (use solidMotion fixed, or liquid "
+                        "particles only)");
+    }
+    updateProperties(sim);
+    viscous_.update(sim, mu_, fixed_);
+    maxAcceleration_ = gravityMagnitude_;
+    maxSpeed_ = 0;
+    for (const auto& u : U) maxSpeed_ = std::max(maxSpeed_, u.norm());
+    updateLimits(sim);
+}
+
+template <int Dim>
+void FlowModule<Dim>::updateLimits(const Simulation<Dim>& sim)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    cflDeltaT_ = maxSpeed_ > 0 ? factors_.cfl * h_ / maxSpeed_ : inf;
+    forceDeltaT_ = maxAcceleration_ > 0 ? factors_.force * std::sqrt(h_ / maxAcceleration_) : inf;
+    viscousDeltaT_ = settings_.viscosity == ViscosityScheme::explicitEuler
+                         ? factors_.viscous * viscous_.gershgorinDeltaT()
+                         : inf;
+    limit_ = {cflDeltaT_, "cfl"};
+    if (forceDeltaT_ < limit_.value) limit_ = {forceDeltaT_, "force"};
+    if (viscousDeltaT_ < limit_.value) limit_ = {viscousDeltaT_, "viscous"};
+}
+
+template <int Dim>
+void FlowModule<Dim>::preStep(Simulation<Dim>& sim)
+{
+    Stopwatch watch;
+    // The neighbour list was rebuilt (particles moved): refresh the viscous pair terms.
+    updateProperties(sim);
+    viscous_.update(sim, mu_, fixed_);
+    updateLimits(sim);
+    propertySeconds_ += watch.seconds();
+}
+
+template <int Dim>
+TimeStepLimit FlowModule<Dim>::maxDeltaT(const Simulation<Dim>&) const
+{
+    if (settings_.referenceDeltaT > 0 && limit_.value < 1e-12 * settings_.referenceDeltaT)
+        throw Error("flow: the time step collapsed: the " + limit_.name + " limit is " + fmt(limit_.value) +
+                    " s, below 1e-12 of maxDeltaT " + fmt(settings_.referenceDeltaT) + " s (|u|max " +
+                    fmt(maxSpeed_) + " m/s, |a|max " + fmt(maxAcceleration_) + " m/s^2); " + diagnosis(0));
+    return limit_;
+}
+
+template <int Dim>
+std::string FlowModule<Dim>::diagnosis(double dt) const
+{
+    std::ostringstream o;
+    if (dt > 0) o << "dt " << fmt(dt) << " s; ";
+    o << "binding flow limit " << limit_.name << " = " << fmt(limit_.value) << " s (cfl " << fmt(cflDeltaT_)
+      << ", force " << fmt(forceDeltaT_) << ", viscous " << fmt(viscousDeltaT_) << ")";
+    if (pressure_.solves() > 0) o << "; last p solve: " << pressure_.lastReport().str();
+    if (viscous_.solves() > 0) o << "; last U solve: " << viscous_.lastReport().str();
+    return o.str();
+}
+
+template <int Dim>
+void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
+{
+    auto& U = sim.particles[velocity_];
+    oldVelocity_ = U;
+    try {
+        viscous_.step(sim, U, dt);
+    } catch (const Error& e) {
+        throw Error("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
+    }
+}
+
+template <int Dim>
+void FlowModule<Dim>::forces(Simulation<Dim>& sim, double dt)
+{
+    if (!settings_.gravity) return;
+    Stopwatch watch;
+    Vec<Dim> g;
+    for (int d = 0; d < Dim; ++d) g[d] = settings_.g[d];
+    auto& U = sim.particles[velocity_];
+    for (std::size_t a = 0; a < U.size(); ++a)
+        if (!fixed_[a]) U[a] += dt * g;  // u** = u* + dt g (SPEC.md section 5, step 2)
+    forceSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+void FlowModule<Dim>::checkFinite(const Simulation<Dim>& sim, double dt) const
+{
+    const auto& U = sim.particles[velocity_];
+    const auto& p = sim.particles[pressureField_];
+    for (std::size_t a = 0; a < U.size(); ++a)
+        if (!U[a].allFinite() || !std::isfinite(p[a]))
+            throw Error("flow: blow-up: " + std::string(!std::isfinite(p[a]) ? "p" : "U") + " of particle " +
+                        std::to_string(sim.particles.ids()[a]) + " is not finite; " + diagnosis(dt));
+}
+
+template <int Dim>
+void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
+{
+    auto& U = sim.particles[velocity_];
+    auto& p = sim.particles[pressureField_];
+    try {
+        pressure_.project(sim, U, p, dt, fixed_);
+    } catch (const Error& e) {
+        throw Error("flow: the pressure solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
+    }
+    checkFinite(sim, dt);
+    // Next step's CFL and force limits: |u^{n+1}| and |u^{n+1} - u^n| / dt.
+    double speed = 0, acceleration = 0;
+    for (std::size_t a = 0; a < U.size(); ++a) {
+        speed = std::max(speed, U[a].norm());
+        acceleration = std::max(acceleration, (U[a] - oldVelocity_[a]).norm() / dt);
+    }
+    maxSpeed_ = speed;
+    maxAcceleration_ = std::max(acceleration, gravityMagnitude_);
+    ++steps_;
+}
+
+template <int Dim>
+void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
+{
+    Stopwatch watch;
+    auto& x = sim.particles.positions();
+    const auto& U = sim.particles[velocity_];
+    for (std::size_t a = 0; a < x.size(); ++a) {
+        if (fixed_[a]) continue;
+        x[a] += 0.5 * dt * (oldVelocity_[a] + U[a]);  // trapezoidal (SPEC.md section 5, step 5)
+        sim.domain.wrap(x[a]);
+    }
+    advectSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+std::string FlowModule<Dim>::progress() const
+{
+    std::ostringstream o;
+    o << std::setprecision(3);
+    if (pressure_.solves() > 0)
+        o << "p: " << pressure_.lastReport().iterations << " it, res " << pressure_.lastReport().residual;
+    if (viscous_.solvedThisStep())
+        o << "  U: " << viscous_.lastReport().iterations << " it, res " << viscous_.lastReport().residual;
+    o << "  |u|max " << maxSpeed_;
+    return o.str();
+}
+
+template <int Dim>
+std::string FlowModule<Dim>::timingSummary() const
+{
+    std::ostringstream o;
+    auto each = [](long long its, long long n) { return fmt(n > 0 ? static_cast<double>(its) / n : 0.0, 4); };
+    o << "  flow: viscous terms " << fmt(propertySeconds_, 4) << " s, viscous assembly "
+      << fmt(viscous_.assemblySeconds(), 4) << " s, U solve " << fmt(viscous_.solveSeconds(), 4) << " s ("
+      << viscous_.solves() << " solves, " << each(viscous_.iterations(), viscous_.solves()) << " iterations each, "
+      << viscous_.method() << ")\n";
+    o << "        p assembly " << fmt(pressure_.assemblySeconds(), 4) << " s, p preconditioner "
+      << fmt(pressure_.computeSeconds(), 4) << " s, p solve " << fmt(pressure_.solveSeconds(), 4) << " s ("
+      << pressure_.solves() << " solves, " << each(pressure_.iterations(), pressure_.solves())
+      << " iterations each, " << pressure_.method() << "), gradient " << fmt(pressure_.correctSeconds(), 4)
+      << " s, forces " << fmt(forceSeconds_, 4) << " s, advection " << fmt(advectSeconds_, 4) << " s\n";
+    return o.str();
+}
+
+template <int Dim>
+void FlowModule<Dim>::describe(Log& log) const
+{
+    const FlowSettings& s = settings_;
+    std::ostringstream o;
+    o << "  flow                 { viscosity " << viscositySchemeName(s.viscosity) << "; viscousOperator "
+      << viscousOperatorName(s.viscousOperator) << "; solidMotion " << solidMotionName(s.solidMotion)
+      << "; shifting off; }\n";
+    o << "    solid              mu " << fmt(s.muSolid) << " Pa s\n";
+    o << "    liquid             mu " << fmt(s.muLiquid) << " Pa s\n";
+    o << "    viscosityMean      " << viscosityMeanName(s.viscosityMean) << '\n';
+    if (s.gravity) o << "    g                  (" << s.g[0] << ' ' << s.g[1] << ' ' << s.g[2] << ") m/s^2\n";
+    o << "    PPE                paper eq. 10 with u** (erratum 2), free surface by gated kernel deficiency, "
+         "p0 = 0 (p is the gauge pressure)\n";
+    o << "    closed domain      without free surface: right-hand side projected, gauge "
+      << (s.pRef ? "pRef value " + fmt(s.pRef->value) + " Pa at the particle nearest (" + fmt(s.pRef->point[0]) + " " +
+                       fmt(s.pRef->point[1]) + " " + fmt(s.pRef->point[2]) + ")"
+                 : std::string("zero mean pressure"))
+      << '\n';
+    o << "    advection          trapezoidal r += dt (u^n + u^{n+1})/2\n";
+    o << "    linear solvers     p { solver " << s.pSolver.solver << "; preconditioner " << s.pSolver.preconditioner
+      << "; tolerance " << fmt(s.pSolver.tolerance) << "; maxIter " << s.pSolver.maxIter << "; }";
+    if (s.viscosity == ViscosityScheme::implicitEuler)
+        o << "  U { solver " << s.uSolver.solver << "; preconditioner " << s.uSolver.preconditioner << "; tolerance "
+          << fmt(s.uSolver.tolerance) << "; maxIter " << s.uSolver.maxIter << "; }";
+    o << '\n';
+    o << "    explicit viscous dt= " << fmt(viscous_.gershgorinDeltaT()) << " s (Gershgorin, "
+      << (s.viscosity == ViscosityScheme::explicitEuler ? "binding with factor " + fmt(factors_.viscous)
+                                                        : std::string("not a limit: implicit"))
+      << "; rule of thumb 0.125 h^2 rho/mu)\n";
+    o << "    initial limits   = cfl " << fmt(cflDeltaT_) << " s, force " << fmt(forceDeltaT_) << " s\n";
+    log.stream() << o.str();
+}
+
+template class FlowModule<2>;
+template class FlowModule<3>;
+
+}  // namespace spherule

@@ -1,0 +1,82 @@
+#pragma once
+// Incompressible free-surface flow: owns U and p and runs the projection step of SPEC.md
+// section 5 (the paper's Algorithm 1 with erratum 2 fixed):
+//   viscosity:  u*  from the viscous step (Viscosity: implicit paper eq. 17 or explicit eq. 8)
+//   forces:     u** = u* + dt g (gravity on)
+//   projection: PPE with the kernel-deficiency free-surface term; u^{n+1} = u** - dt grad p/rho
+//   solidMotion: fixed solids stay at rest (rigid and viscous are not available yet)
+//   advect:     r^{n+1} = r^n + dt (u^n + u^{n+1})/2, wrapped on periodic axes
+// Time step (SPEC.md section 9): C_cfl h/|u|max, C_f sqrt(h/|a|max) and, with explicit
+// viscosity, the Gershgorin limit. A non-finite U or p, a failed solve or a collapsing dt
+// stops the run with a diagnosis naming the binding limit and the last residuals.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "physics/PhysicsModule.hpp"
+#include "physics/flow/FlowSettings.hpp"
+#include "physics/flow/PressureProjection.hpp"
+#include "physics/flow/Viscosity.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class FlowModule : public PhysicsModule<Dim> {
+public:
+    // Reads the flow settings; every input error is thrown here.
+    explicit FlowModule(const Simulation<Dim>& sim);
+    ~FlowModule() override;
+
+    std::string name() const override { return "flow"; }
+    void registerFields(Simulation<Dim>& sim) override;
+    void initialise(Simulation<Dim>& sim) override;
+    void describe(Log& log) const override;
+    bool movesParticles() const override { return true; }
+
+    void preStep(Simulation<Dim>& sim) override;
+    TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const override;
+    void viscosity(Simulation<Dim>& sim, double dt) override;
+    void forces(Simulation<Dim>& sim, double dt) override;
+    void projection(Simulation<Dim>& sim, double dt) override;
+    void advect(Simulation<Dim>& sim, double dt) override;
+
+    std::string progress() const override;
+    std::string timingSummary() const override;
+
+    const FlowSettings& settings() const { return settings_; }
+    // The limits of the coming step (after preStep), before the time-step factors' min.
+    double cflDeltaT() const { return cflDeltaT_; }
+    double forceDeltaT() const { return forceDeltaT_; }
+    double viscousDeltaT() const { return viscousDeltaT_; }
+
+private:
+    void updateProperties(const Simulation<Dim>& sim);
+    void updateLimits(const Simulation<Dim>& sim);
+    std::string diagnosis(double dt) const;
+    void checkFinite(const Simulation<Dim>& sim, double dt) const;
+
+    FlowSettings settings_;
+    TimeStepFactors factors_;
+    double h_ = 0;
+    Viscosity<Dim> viscous_;
+    PressureProjection<Dim> pressure_;
+
+    VectorField velocity_;
+    ScalarField pressureField_;
+    std::vector<Vec<Dim>> oldVelocity_;  // u^n, for the trapezoidal advection
+    std::vector<double> mu_;
+    std::vector<char> fixed_;
+    bool anyFixed_ = false;
+
+    double maxSpeed_ = 0, maxAcceleration_ = 0;
+    double cflDeltaT_ = 0, forceDeltaT_ = 0, viscousDeltaT_ = 0;
+    TimeStepLimit limit_;
+    double gravityMagnitude_ = 0;
+    long long steps_ = 0;
+    double propertySeconds_ = 0, forceSeconds_ = 0, advectSeconds_ = 0;
+};
+
+extern template class FlowModule<2>;
+extern template class FlowModule<3>;
+
+}  // namespace spherule

@@ -1,0 +1,118 @@
+#include "physics/flow/FlowSettings.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "io/Dictionary.hpp"
+
+namespace spherule {
+
+std::string viscositySchemeName(ViscosityScheme s)
+{
+    return s == ViscosityScheme::implicitEuler ? "implicit" : "explicit";
+}
+std::string viscousOperatorName(ViscousOperator o)
+{
+    return o == ViscousOperator::laplacian ? "laplacian" : "momentumConserving";
+}
+std::string solidMotionName(SolidMotion m)
+{
+    switch (m) {
+    case SolidMotion::rigid: return "rigid";
+    case SolidMotion::fixed: return "fixed";
+    case SolidMotion::viscous: return "viscous";
+    }
+    return "?";
+}
+std::string viscosityMeanName(ViscosityMean m) { return m == ViscosityMean::harmonic ? "harmonic" : "arithmetic"; }
+
+namespace {
+
+void readFlowOptions(const Dictionary& o, FlowSettings& s)
+{
+    o.checkKeywords({"viscosity", "viscousOperator", "solidMotion", "shifting"});
+    s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
+                      ? ViscosityScheme::implicitEuler
+                      : ViscosityScheme::explicitEuler;
+    s.viscousOperator =
+        o.getChoiceOr("viscousOperator", {"laplacian", "momentumConserving"}, "momentumConserving") == "laplacian"
+            ? ViscousOperator::laplacian
+            : ViscousOperator::momentumConserving;
+    const std::string motion = o.getChoiceOr("solidMotion", {"rigid", "fixed", "viscous"}, "rigid");
+    s.solidMotion = motion == "fixed" ? SolidMotion::fixed : motion == "viscous" ? SolidMotion::viscous : SolidMotion::rigid;
+    s.shifting = o.getSwitchOr("shifting", false);
+    if (s.shifting)
+        throw o.error("shifting", "particle shifting is not available in this version of Spherule yet (set it off)");
+}
+
+void readViscosities(const std::filesystem::path& caseDir, FlowSettings& s)
+{
+    // readDensities has checked the keywords and the densities.
+    const Dictionary dict = readCaseDictionary(caseDir, "constant/transportProperties");
+    for (auto [phase, value] :
+         {std::pair<const char*, double*>{"solid", &s.muSolid}, {"liquid", &s.muLiquid}}) {
+        const Dictionary& sub = dict.subDict(phase);
+        if (!sub.found("mu")) throw sub.error("mu", "missing required entry (dynamic viscosity, Pa s) with flow on");
+        *value = sub.getScalar("mu", dim::dynamicViscosity);
+        if (!(*value >= 0)) throw sub.error("mu", "viscosity must not be negative");
+    }
+    s.viscosityMean = dict.getChoiceOr("viscosityMean", {"harmonic", "arithmetic"}, "harmonic") == "harmonic"
+                          ? ViscosityMean::harmonic
+                          : ViscosityMean::arithmetic;
+}
+
+void readGravity(const std::filesystem::path& caseDir, FlowSettings& s)
+{
+    if (!std::filesystem::exists(caseDir / "constant/g")) return;  // CASES.md: default (0 0 0)
+    const Dictionary dict = readCaseDictionary(caseDir, "constant/g");
+    dict.checkKeywords({"value", "dimensions"});
+    if (dict.found("value")) s.g = dict.getVector("value", dim::acceleration);
+}
+
+void readSolution(const std::filesystem::path& caseDir, FlowSettings& s)
+{
+    if (!std::filesystem::exists(caseDir / "system/sphSolution")) return;
+    const Dictionary dict = readCaseDictionary(caseDir, "system/sphSolution");
+    for (auto [key, settings] :
+         {std::pair<const char*, LinearSolverSettings*>{"p", &s.pSolver}, {"U", &s.uSolver}}) {
+        if (!dict.found(key)) continue;
+        if (!dict.isDict(key))
+            throw dict.error(key, "expected a sub-dictionary { solver; preconditioner; tolerance; maxIter; }");
+        *settings = readLinearSolverSettings(dict.subDict(key));
+    }
+    if (dict.found("pRef")) {
+        if (!dict.isDict("pRef")) throw dict.error("pRef", "expected a sub-dictionary { point (x y z); value v; }");
+        const Dictionary& ref = dict.subDict("pRef");
+        ref.checkKeywords({"point", "value"});
+        PressureReference r;
+        r.point = ref.getVector("point", dim::length);
+        r.value = ref.getScalarOr("value", 0.0, dim::pressure);
+        s.pRef = r;
+    }
+}
+
+void readReferenceDeltaT(const std::filesystem::path& caseDir, FlowSettings& s)
+{
+    const Dictionary dict = readCaseDictionary(caseDir, "system/controlDict");
+    const bool adjust = dict.getSwitchOr("adjustTimeStep", true);
+    s.referenceDeltaT = adjust ? dict.getScalarOr("maxDeltaT", std::numeric_limits<double>::infinity(), dim::time)
+                               : dict.getScalarOr("deltaT", 0.0, dim::time);
+    if (!std::isfinite(s.referenceDeltaT)) s.referenceDeltaT = dict.getScalarOr("deltaT", 0.0, dim::time);
+}
+
+}  // namespace
+
+FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const PhysicsProperties& physics)
+{
+    FlowSettings s;
+    s.physicsWhere = physics.where;
+    if (physics.flow.options) readFlowOptions(*physics.flow.options, s);
+    readViscosities(caseDir, s);
+    s.gravity = physics.gravity.on;
+    if (s.gravity) readGravity(caseDir, s);
+    readSolution(caseDir, s);
+    readReferenceDeltaT(caseDir, s);
+    return s;
+}
+
+}  // namespace spherule

@@ -1,0 +1,62 @@
+#pragma once
+// The settings of incompressible flow (CASES.md): the `flow` options of
+// constant/physicsProperties, the viscosities of constant/transportProperties, gravity
+// (constant/g), the `p` and `U` solvers and the pressure reference of system/sphSolution.
+// Every input error is thrown here, located at its entry.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "linearSolvers/LinearSolver.hpp"
+#include "physics/CaseSettings.hpp"
+
+namespace spherule {
+
+enum class ViscosityScheme { implicitEuler, explicitEuler };
+enum class ViscousOperator { laplacian, momentumConserving };
+enum class SolidMotion { rigid, fixed, viscous };
+enum class ViscosityMean { harmonic, arithmetic };
+
+std::string viscositySchemeName(ViscosityScheme s);
+std::string viscousOperatorName(ViscousOperator o);
+std::string solidMotionName(SolidMotion m);
+std::string viscosityMeanName(ViscosityMean m);
+
+// sphSolution `pRef { point (x y z); value v; }`: the particle nearest the point holds v.
+struct PressureReference {
+    std::array<double, 3> point{0, 0, 0};
+    double value = 0;
+};
+
+struct FlowSettings {
+    ViscosityScheme viscosity = ViscosityScheme::implicitEuler;
+    ViscousOperator viscousOperator = ViscousOperator::momentumConserving;
+    SolidMotion solidMotion = SolidMotion::rigid;
+    bool shifting = false;
+
+    double muSolid = 0, muLiquid = 0;  // Pa s
+    ViscosityMean viscosityMean = ViscosityMean::harmonic;
+
+    bool gravity = false;
+    std::array<double, 3> g{0, 0, 0};  // m/s^2
+
+    LinearSolverSettings pSolver, uSolver;
+    std::optional<PressureReference> pRef;
+
+    // controlDict maxDeltaT (deltaT with adjustTimeStep no): the scale of the dt-collapse check.
+    double referenceDeltaT = 0;
+    SourceLocation physicsWhere;  // constant/physicsProperties, for errors about combinations
+};
+
+FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const PhysicsProperties& physics);
+
+// Pair viscosity mu_ab of SPEC.md section 2 (harmonic by default; 0 when either is 0).
+inline double pairViscosity(ViscosityMean mean, double muA, double muB)
+{
+    if (mean == ViscosityMean::arithmetic) return 0.5 * (muA + muB);
+    const double sum = muA + muB;
+    return sum > 0 ? 2.0 * muA * muB / sum : 0.0;
+}
+
+}  // namespace spherule

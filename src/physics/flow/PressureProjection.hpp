@@ -1,0 +1,68 @@
+#pragma once
+// Pressure projection (SPEC.md sections 2, 3, 5; paper eq. 5, 10 with erratum 2):
+//   sum_b V_b 4/(rho_a + rho_b) (p_a - p_b) F_ab + g_a (kappa_ref - kappa_a)(p_a - p0) = div(u**)_a / dt,
+//   u^{n+1} = u** - dt (grad p / rho)_a,
+// with div(u)_a = (1/rho_a) sum_b m_b (u_b - u_a) . grad_a W_ab and the symmetric gradient
+// (grad p / rho)_a = sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab of the gauge pressure
+// p - p0 (p0 = 0: the field p is the gauge pressure).
+// Free-surface term: imaginary particles at p0 with the particle's own density fill the
+// missing support, g_a (kappa_ref - kappa_a) = -(2/rho_a) max(0, sum_b V_b F_ab - K_ref) on gated
+// rows (for uniform rho exactly kappa_ref - kappa_a with kappa_ref = (2/rho) K_ref).
+// The matrix, negated and row-scaled by V_a, is symmetric positive (semi)definite:
+// diagonal V_a (sum_b |w_ab| + d_a), off-diagonals V_a w_ab, w_ab = V_b 4/(rho_a+rho_b) F_ab.
+// Without any free-surface deficiency (a closed periodic box) the matrix is singular with the
+// constants as null space: the right-hand side is projected onto its range (mean removed),
+// one particle is pinned to fix the gauge, and the result is shifted to zero volume-weighted
+// mean pressure, or to sphSolution pRef's value at the particle nearest pRef's point.
+#include <memory>
+#include <vector>
+
+#include "linearSolvers/LinearSolver.hpp"
+#include "physics/Simulation.hpp"
+#include "physics/flow/FlowSettings.hpp"
+#include "physics/flow/PairMatrix.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class PressureProjection {
+public:
+    explicit PressureProjection(const FlowSettings& settings);
+
+    // Solves the PPE for p (warm start from p's content) and corrects U in place.
+    // Fixed particles keep U = 0.
+    void project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p, double dt,
+                 const std::vector<char>& fixed);
+
+    // The last solve saw no free surface (singular system, gauge fixed as described above).
+    bool closedDomain() const { return closed_; }
+    const SolveReport& lastReport() const { return report_; }
+    double maxDivergence() const { return maxDivergence_; }  // |div u**| max of the last step
+    double assemblySeconds() const { return assemblySeconds_; }
+    double computeSeconds() const { return computeSeconds_; }
+    double solveSeconds() const { return solveSeconds_; }
+    double correctSeconds() const { return correctSeconds_; }
+    long long solves() const { return solves_; }
+    long long iterations() const { return iterations_; }
+    std::string method() const { return solver_->method(); }
+
+private:
+    std::size_t referenceParticle(const Simulation<Dim>& sim) const;
+
+    FlowSettings settings_;
+    std::unique_ptr<LinearSolver> solver_;
+    PairMatrix matrix_;
+    std::vector<double> divergence_, surface_;
+    Eigen::VectorXd rhs_, x_;
+    std::vector<Vec<Dim>> correction_;
+    SolveReport report_;
+    bool closed_ = false;
+    double maxDivergence_ = 0;
+    double assemblySeconds_ = 0, computeSeconds_ = 0, solveSeconds_ = 0, correctSeconds_ = 0;
+    long long solves_ = 0, iterations_ = 0;
+};
+
+extern template class PressureProjection<2>;
+extern template class PressureProjection<3>;
+
+}  // namespace spherule

@@ -1,0 +1,190 @@
+#include "physics/flow/Viscosity.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace spherule {
+
+template <int Dim>
+Viscosity<Dim>::Viscosity(const FlowSettings& settings) : settings_(settings)
+{
+    if (settings_.viscosity == ViscosityScheme::implicitEuler) solver_ = LinearSolver::create("U", settings_.uSolver);
+}
+
+template <int Dim>
+void Viscosity<Dim>::update(const Simulation<Dim>& sim, const std::vector<double>& mu, const std::vector<char>& fixed)
+{
+    Stopwatch watch;
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const auto& m = sim.particles[sim.fields.mass];
+    const std::size_t n = sim.particles.size();
+    const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
+    const ViscosityMean mean = settings_.viscosityMean;
+    coefficient_.resize(nl.pairs());
+    mass_ = m;
+    fixed_ = fixed;
+    bool active = false;
+    double maxRow = 0;
+#pragma omp parallel for schedule(static) reduction(|| : active) reduction(max : maxRow)
+    for (std::size_t a = 0; a < n; ++a) {
+        // Row sums of |L| for the Gershgorin bound: the diagonal block and the pair blocks.
+        Eigen::Matrix<double, Dim, Dim> diagonal = Eigen::Matrix<double, Dim, Dim>::Zero();
+        Vec<Dim> offRow = Vec<Dim>::Zero();
+        double offScalar = 0;
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+            const int b = nl.neighbour[p];
+            const double muAB = pairViscosity(mean, mu[a], mu[b]);
+            double c = 0;
+            if (muAB > 0) {
+                active = true;
+                if (laplacian)
+                    c = 2.0 * muAB * V[a] * V[b] * nl.F[p];  // SPEC.md section 2, paper eq. 8
+                else
+                    c = 2.0 * (Dim + 2) * V[a] * V[b] * muAB * nl.F[p] / (nl.r[p] * nl.r[p]);
+            }
+            coefficient_[p] = c;
+            if (laplacian) {
+                offScalar += std::abs(c);
+            } else {
+                const Eigen::Matrix<double, Dim, Dim> block = c * nl.rab[p] * nl.rab[p].transpose();
+                diagonal += block;
+                offRow += block.cwiseAbs().rowwise().sum();
+            }
+        }
+        if (fixed[a]) continue;  // Dirichlet rows do not evolve
+        double row = 0;
+        if (laplacian)
+            row = 2.0 * offScalar;
+        else
+            row = (diagonal.cwiseAbs().rowwise().sum() + offRow).maxCoeff();
+        maxRow = std::max(maxRow, row / m[a]);
+    }
+    active_ = active;
+    gershgorinDeltaT_ = maxRow > 0 ? 2.0 / maxRow : std::numeric_limits<double>::infinity();
+    assemblySeconds_ += watch.seconds();
+}
+
+template <int Dim>
+void Viscosity<Dim>::step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
+{
+    solved_ = false;
+    if (!active_) return;  // mu = 0: u* = u^n exactly
+    if (settings_.viscosity == ViscosityScheme::explicitEuler)
+        explicitStep(sim, U, dt);
+    else
+        implicitStep(sim, U, dt);
+}
+
+// Forward Euler of paper eq. 8 (or the momentum-conserving form).
+template <int Dim>
+void Viscosity<Dim>::explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
+{
+    Stopwatch watch;
+    const auto& nl = sim.neighbours;
+    const std::size_t n = U.size();
+    const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
+    next_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        if (fixed_[a]) {
+            next_[a] = U[a];
+            continue;
+        }
+        Vec<Dim> force = Vec<Dim>::Zero();
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+            const Vec<Dim> uab = U[a] - U[nl.neighbour[p]];
+            if (laplacian)
+                force += coefficient_[p] * uab;
+            else
+                force += coefficient_[p] * nl.rab[p].dot(uab) * nl.rab[p];
+        }
+        next_[a] = U[a] + (dt / mass_[a]) * force;
+    }
+    U.swap(next_);
+    assemblySeconds_ += watch.seconds();
+}
+
+// Backward Euler (paper eq. 17), rows scaled by m_a: SPD.
+template <int Dim>
+void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
+{
+    Stopwatch watch;
+    const auto& nl = sim.neighbours;
+    const std::size_t n = U.size();
+    const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
+    const int B = laplacian ? 1 : Dim;
+    matrix_.build(nl.offset, nl.neighbour, B);
+    double* values = matrix_.values();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        const double diagonalMass = mass_[a] / dt;
+        if (laplacian) {
+            double diagonal = diagonalMass;
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+                const int b = nl.neighbour[p];
+                diagonal -= coefficient_[p];
+                // A fixed neighbour's u = 0 is known: its coupling leaves the matrix.
+                values[matrix_.pairSlot(p, 0, 0)] = (fixed_[a] || fixed_[b]) ? 0.0 : coefficient_[p];
+            }
+            values[matrix_.diagonalSlot(a, 0, 0)] = fixed_[a] ? diagonalMass : diagonal;
+        } else {
+            Eigen::Matrix<double, Dim, Dim> diagonal = diagonalMass * Eigen::Matrix<double, Dim, Dim>::Identity();
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+                const int b = nl.neighbour[p];
+                const Eigen::Matrix<double, Dim, Dim> block = coefficient_[p] * nl.rab[p] * nl.rab[p].transpose();
+                diagonal -= block;
+                const bool decoupled = fixed_[a] || fixed_[b];
+                for (int i = 0; i < Dim; ++i)
+                    for (int j = 0; j < Dim; ++j) values[matrix_.pairSlot(p, i, j)] = decoupled ? 0.0 : block(j, i);
+            }
+            if (fixed_[a]) diagonal = diagonalMass * Eigen::Matrix<double, Dim, Dim>::Identity();
+            for (int i = 0; i < Dim; ++i)
+                for (int j = 0; j < Dim; ++j) values[matrix_.diagonalSlot(a, i, j)] = diagonal(j, i);
+        }
+    }
+    assemblySeconds_ += watch.seconds();
+
+    watch.restart();
+    solver_->compute(matrix_.matrix(), true);  // the neighbours (pattern) change every step
+    const auto size = static_cast<Eigen::Index>(n) * B;
+    rhs_.resize(size);
+    x_.resize(size);
+    int iterations = 0;
+    double residual = 0;
+    if (laplacian) {
+        // One matrix, Dim right-hand sides, each warm-started from u^n.
+        for (int d = 0; d < Dim; ++d) {
+            for (std::size_t a = 0; a < n; ++a) {
+                rhs_[a] = fixed_[a] ? 0.0 : mass_[a] / dt * U[a][d];
+                x_[a] = fixed_[a] ? 0.0 : U[a][d];
+            }
+            report_ = solver_->solve(rhs_, x_);
+            iterations += report_.iterations;
+            residual = std::max(residual, report_.residual);
+            for (std::size_t a = 0; a < n; ++a) U[a][d] = x_[a];
+        }
+    } else {
+        for (std::size_t a = 0; a < n; ++a)
+            for (int d = 0; d < Dim; ++d) {
+                rhs_[a * Dim + d] = fixed_[a] ? 0.0 : mass_[a] / dt * U[a][d];
+                x_[a * Dim + d] = fixed_[a] ? 0.0 : U[a][d];
+            }
+        report_ = solver_->solve(rhs_, x_);
+        iterations = report_.iterations;
+        residual = report_.residual;
+        for (std::size_t a = 0; a < n; ++a)
+            for (int d = 0; d < Dim; ++d) U[a][d] = x_[a * Dim + d];
+    }
+    report_.iterations = iterations;
+    report_.residual = residual;
+    solveSeconds_ += watch.seconds();
+    ++solves_;
+    iterations_ += iterations;
+    solved_ = true;
+}
+
+template class Viscosity<2>;
+template class Viscosity<3>;
+
+}  // namespace spherule

@@ -1,0 +1,71 @@
+#pragma once
+// The viscous step u^n -> u* (SPEC.md sections 2 and 6; paper eq. 8, 16, 17).
+// Operators, row-scaled by m_a (both symmetric in a, b):
+//   laplacian (paper eq. 8, Morris):  m_a du_a/dt = sum_b s_ab (u_a - u_b),
+//       s_ab = 2 mu_ab V_a V_b F_ab (mu_a + mu_b read as 2 mu_ab);
+//   momentumConserving (Monaghan / Espanol-Revenga, Weiler et al. 2018):
+//       m_a du_a/dt = sum_b t_ab r_ab (r_ab . (u_a - u_b)),  t_ab = 2(d+2) V_a V_b mu_ab F_ab / r^2
+//       (zero for rigid rotation; conserves linear and angular momentum).
+// Implicit: backward Euler, m_a u*_a/dt - (operator)(u*) = m_a u^n_a/dt: one SPD matrix for
+// all components (laplacian) or one SPD block system of size Dim N (momentumConserving).
+// Explicit: forward Euler with the Gershgorin limit of the assembled operator.
+// Free surface: missing neighbours left out (homogeneous Neumann). Fixed solid particles are
+// Dirichlet rows u = 0 (no-slip walls).
+#include <memory>
+#include <vector>
+
+#include "linearSolvers/LinearSolver.hpp"
+#include "physics/Simulation.hpp"
+#include "physics/flow/FlowSettings.hpp"
+#include "physics/flow/PairMatrix.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class Viscosity {
+public:
+    explicit Viscosity(const FlowSettings& settings);
+
+    // Pair coefficients from the current neighbour list, the particles' viscosities mu and
+    // the fixed-particle mask; also the explicit (Gershgorin) limit.
+    void update(const Simulation<Dim>& sim, const std::vector<double>& mu, const std::vector<char>& fixed);
+    // 2 / max_a sum_b |L_ab| of L = (operator)/m_a; +infinity without viscosity.
+    double gershgorinDeltaT() const { return gershgorinDeltaT_; }
+    bool active() const { return active_; }  // some pair has mu_ab > 0
+
+    // u := u* (in place). Without viscosity an exact no-op.
+    void step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+
+    bool solvedThisStep() const { return solved_; }
+    const SolveReport& lastReport() const { return report_; }
+    double assemblySeconds() const { return assemblySeconds_; }
+    double solveSeconds() const { return solveSeconds_; }
+    long long solves() const { return solves_; }
+    long long iterations() const { return iterations_; }
+    std::string method() const { return solver_ ? solver_->method() : std::string("none"); }
+
+private:
+    void explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+    void implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+
+    FlowSettings settings_;
+    std::unique_ptr<LinearSolver> solver_;
+    std::vector<double> coefficient_;  // s_ab or t_ab per pair
+    std::vector<double> mass_;
+    std::vector<char> fixed_;
+    bool active_ = false;
+    double gershgorinDeltaT_ = 0;
+
+    PairMatrix matrix_;
+    Eigen::VectorXd rhs_, x_;
+    std::vector<Vec<Dim>> next_;
+    SolveReport report_;
+    bool solved_ = false;
+    double assemblySeconds_ = 0, solveSeconds_ = 0;
+    long long solves_ = 0, iterations_ = 0;
+};
+
+extern template class Viscosity<2>;
+extern template class Viscosity<3>;
+
+}  // namespace spherule
