@@ -253,7 +253,7 @@ void FlowModule<Dim>::describe(Log& log) const
     o << "    closed domain      without free surface: right-hand side projected, gauge "
       << (s.pRef ? "pRef value " + fmt(s.pRef->value) + " Pa at the particle nearest (" + fmt(s.pRef->point[0]) + " " +
                        fmt(s.pRef->point[1]) + " " + fmt(s.pRef->point[2]) + ")"
-                 : std::string("zero mean pressure"))
+                 : std::string("minimum pressure 0 (background pressure against the tensile instability)"))
       << '\n';
     o << "    advection          trapezoidal r += dt (u^n + u^{n+1})/2\n";
     o << "    linear solvers     p { solver " << s.pSolver.solver << "; preconditioner " << s.pSolver.preconditioner

@@ -104,12 +104,9 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         if (settings_.pRef) {
             shift = settings_.pRef->value - x_[pinned];
         } else {
-            double volume = 0, sum = 0;
-            for (std::size_t a = 0; a < n; ++a) {
-                volume += V[a];
-                sum += V[a] * x_[a];
-            }
-            shift = -sum / volume;
+            // Background pressure: the smallest pressure is zero, so every pair of the
+            // symmetric gradient repels (a negative p_a + p_b attracts: tensile instability).
+            shift = -x_.minCoeff();
         }
     }
     for (std::size_t a = 0; a < n; ++a) p[a] = x_[a] + shift;

@@ -12,8 +12,10 @@
 // diagonal V_a (sum_b |w_ab| + d_a), off-diagonals V_a w_ab, w_ab = V_b 4/(rho_a+rho_b) F_ab.
 // Without any free-surface deficiency (a closed periodic box) the matrix is singular with the
 // constants as null space: the right-hand side is projected onto its range (mean removed),
-// one particle is pinned to fix the gauge, and the result is shifted to zero volume-weighted
-// mean pressure, or to sphSolution pRef's value at the particle nearest pRef's point.
+// one particle is pinned to fix the gauge, and the result is shifted so that its minimum is
+// zero (a background pressure: with p_a + p_b < 0 the symmetric gradient attracts and the
+// particles clump, the tensile instability), or to sphSolution pRef's value at the particle
+// nearest pRef's point.
 #include <memory>
 #include <vector>
 

@@ -193,7 +193,8 @@ void HeatConduction<Dim>::updateGershgorin()
 template <int Dim>
 void HeatConduction<Dim>::preStep(Simulation<Dim>& sim)
 {
-    if (!weightsBuilt_ || neighboursMayChange_ || phasesChanged(sim)) rebuildWeights(sim);
+    const bool rebuild = !weightsBuilt_ || neighboursMayChange_ || phasesChanged(sim);
+    if (rebuild) rebuildWeights(sim);
     if (phaseChangeOn_) {
         // The capacity may follow latent heat: refresh rho C.
         const auto& C = sim.particles[capacity_];
@@ -204,7 +205,8 @@ void HeatConduction<Dim>::preStep(Simulation<Dim>& sim)
     const bool radiation = options_.freeSurface == HeatFreeSurface::robin && properties_.emissivity > 0;
     if (radiation || !valuesValid_) updateSurfaceCoefficients(sim.particles[temperature_]);
     if (radiation) valuesValid_ = false;
-    if (options_.scheme == HeatScheme::explicitEuler) updateGershgorin();
+    // The bound changes only with the operator: weights, capacity or the radiation diagonal.
+    if (options_.scheme == HeatScheme::explicitEuler && (rebuild || phaseChangeOn_ || radiation)) updateGershgorin();
     solvedThisStep_ = false;
 }
 
