@@ -32,6 +32,7 @@ VolumeIntegrate<Dim>::VolumeIntegrate(std::string name, const Dictionary& dict, 
       latentEnergy_(particles.findScalar("latentEnergy")),
       liquidFraction_(particles.findScalar("liquidFraction")),
       surfaceHeat_(particles.findScalar("surfaceHeat")),
+      sensibleEnergy_(particles.findScalar("sensibleEnergy")),
       velocity_(particles.findVector("U")),
       out_(file, columns(particles))
 {
@@ -54,7 +55,11 @@ void VolumeIntegrate<Dim>::write(const FunctionObjectContext<Dim>& context)
     std::size_t c = 0;
     row_[c++] = mass;
     row_[c++] = volume;
-    if (temperature_ && capacity_) {
+    if (sensibleEnergy_) {  // phase change: the sensible part of the enthalpy (SPEC.md 4)
+        double e = 0;
+        for (double v : p[*sensibleEnergy_]) e += v;
+        row_[c++] = e;
+    } else if (temperature_ && capacity_) {
         const auto& T = p[*temperature_];
         const auto& C = p[*capacity_];
         double e = 0;

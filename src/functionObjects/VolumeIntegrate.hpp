@@ -20,7 +20,8 @@ private:
     void write(const FunctionObjectContext<Dim>& context) override;
     static std::vector<std::string> columns(const ParticleSet<Dim>& particles);
     ScalarField mass_, density_;
-    std::optional<ScalarField> temperature_, capacity_, latentEnergy_, liquidFraction_, surfaceHeat_;
+    std::optional<ScalarField> temperature_, capacity_, latentEnergy_, liquidFraction_, surfaceHeat_,
+        sensibleEnergy_;  // sensibleEnergy: phase change (thermalEnergy then sums it)
     std::optional<VectorField> velocity_;
     std::vector<double> row_;
     LazyDatWriter out_;

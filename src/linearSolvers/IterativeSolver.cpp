@@ -62,12 +62,21 @@ public:
         matrix_ = nullptr;  // no solve with a stale matrix after a failed compute()
         checkMatrix(A, prefix);
         // A changed size or count means a changed pattern whatever the caller promised.
-        if (patternChanged || !analysed_ || A.rows() != size_ || A.nonZeros() != nonZeros_) {
-            analysed_ = false;
-            solver_.analyzePattern(A);
+        if constexpr (std::is_same_v<typename EigenSolver::Preconditioner, Eigen::IncompleteLUT<double>>) {
+            // Eigen 3.4's solver reads IncompleteLUT's status before its first
+            // factorisation (an uninitialised value) when the pattern is analysed on its
+            // own; compute() analyses and factorises in one call. ILUT's analysis is only
+            // an ordering, cheap beside the factorisation.
+            solver_.compute(A);
             analysed_ = true;
+        } else {
+            if (patternChanged || !analysed_ || A.rows() != size_ || A.nonZeros() != nonZeros_) {
+                analysed_ = false;
+                solver_.analyzePattern(A);
+                analysed_ = true;
+            }
+            solver_.factorize(A);
         }
-        solver_.factorize(A);
         if (solver_.info() != Eigen::Success)
             throw Error(prefix + "the preconditioner could not be built (a zero or negative "
                                  "pivot): check that the matrix is " +

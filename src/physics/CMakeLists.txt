@@ -5,6 +5,8 @@ add_library(spherule_physics
     StateIO.cpp
     heatConduction/ThermalProperties.cpp
     heatConduction/HeatConduction.cpp
+    phaseChange/MeltingCurve.cpp
+    phaseChange/PhaseChange.cpp
     flow/FlowSettings.cpp
     flow/PairMatrix.cpp
     flow/Viscosity.cpp

@@ -2,6 +2,7 @@
 
 #include "physics/flow/FlowModule.hpp"
 #include "physics/heatConduction/HeatConduction.hpp"
+#include "physics/phaseChange/PhaseChange.hpp"
 
 namespace spherule {
 
@@ -16,8 +17,13 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
             throw Error(p.where, key,
                         "this model is not available in this version of Spherule yet (set it off)");
     };
-    if (p.heatTransfer.on) modules.push_back(std::make_unique<HeatConduction<Dim>>(sim));
-    notYet(p.phaseChange, "phaseChange");
+    if (p.phaseChange.on && !p.heatTransfer.on) throw Error(p.where, "phaseChange", "phase change needs heatTransfer on");
+    if (p.heatTransfer.on) {
+        auto heat = std::make_unique<HeatConduction<Dim>>(sim);
+        // Phase change goes first: its capacity (preStep) feeds heat, its phase hook follows it.
+        if (p.phaseChange.on) modules.push_back(std::make_unique<PhaseChange<Dim>>(sim, *heat));
+        modules.push_back(std::move(heat));
+    }
     if (p.flow.on) modules.push_back(std::make_unique<FlowModule<Dim>>(sim));  // gravity included
     notYet(p.surfaceTension, "surfaceTension");
     if (p.gravity.on && !p.flow.on) throw Error(p.where, "gravity", "gravity needs flow on");

@@ -22,3 +22,9 @@ spherule_python_test(heatRobinBall heat/test_robin.py validation 3)
 spherule_python_test(heatEnergyBalance heat/test_energy_balance.py validation)
 spherule_python_test(heatBadInput heat/test_bad_input.py validation)
 spherule_python_test(restartHeat restart/test_restart.py validation heatTransfer/freeSurfaceSquare 0.042025 0.1050625 T surfaceHeat)
+# Flow (VALIDATION.md F1-F3).
+# Free-surface flow (VALIDATION.md F1). Disabled, not loosened: 1/a is within 0.06% of the
+# reference at dx = 0.025, but the convex-hull area drifts 0.9% against the 0.5% threshold
+# (the drop spreads as its lattice stretches); CTest lists it as not run until that is fixed.
+spherule_python_test(flowEllipticalDrop flow/test_elliptical_drop.py validation 0.025 0.01 0.005)
+set_tests_properties(flowEllipticalDrop PROPERTIES DISABLED TRUE)

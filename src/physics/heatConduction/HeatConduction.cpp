@@ -220,6 +220,7 @@ TimeStepLimit HeatConduction<Dim>::maxDeltaT(const Simulation<Dim>&) const
 template <int Dim>
 void HeatConduction<Dim>::heat(Simulation<Dim>& sim, double dt)
 {
+    if (updateDelegated_) return;
     if (options_.scheme == HeatScheme::explicitEuler)
         explicitStep(sim, dt);
     else
@@ -295,14 +296,12 @@ void HeatConduction<Dim>::buildMatrixPattern(const Simulation<Dim>& sim)
 // (m_a C_a/dt - V_a sum_b w_ab + V_a delta_a alpha_a) T_a + sum_b V_a w_ab T_b
 //   = m_a C_a/dt T^n_a - V_a delta_a beta_a.
 template <int Dim>
-void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
+double HeatConduction<Dim>::solveImplicit(Simulation<Dim>& sim, double dt, const std::vector<double>& Tstart)
 {
     Stopwatch watch;
-    auto& T = sim.particles[temperature_];
-    auto& Q = sim.particles[surfaceHeat_];
     const auto& nl = sim.neighbours;
     const auto& V = sim.volume;
-    const std::size_t n = T.size();
+    const std::size_t n = Tstart.size();
     if (!patternValid_) buildMatrixPattern(sim);
     // A dt that differs from the factorised one by round-off only (steps fitted to write
     // times) reuses the matrix: the step is then taken with the matrix's dt throughout,
@@ -321,8 +320,9 @@ void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
     }
     rhs_.resize(static_cast<Eigen::Index>(n));
     solution_.resize(static_cast<Eigen::Index>(n));
+    const auto& T = sim.particles[temperature_];
     for (std::size_t a = 0; a < n; ++a) {
-        rhs_[a] = V[a] * (rhoC_[a] / dt * T[a] - surfaceDelta_[a] * surfaceBeta_[a]);
+        rhs_[a] = V[a] * (rhoC_[a] / dt * Tstart[a] - surfaceDelta_[a] * surfaceBeta_[a]);
         solution_[a] = T[a];  // warm start from T^n
     }
     assemblySeconds_ += watch.seconds();
@@ -338,16 +338,68 @@ void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
     }
     lastReport_ = solver_->solve(rhs_, solution_);
     solveSeconds_ += watch.seconds();
-    watch.restart();
+    ++solves_;
+    iterations_ += lastReport_.iterations;
+    solvedThisStep_ = true;
+    return dt;
+}
+
+// Backward Euler on the same operator, rows scaled by V_a (symmetric positive definite):
+// (m_a C_a/dt - V_a sum_b w_ab + V_a delta_a alpha_a) T_a + sum_b V_a w_ab T_b
+//   = m_a C_a/dt T^n_a - V_a delta_a beta_a.
+template <int Dim>
+void HeatConduction<Dim>::implicitStep(Simulation<Dim>& sim, double dt)
+{
+    auto& T = sim.particles[temperature_];
+    dt = solveImplicit(sim, dt, T);
+    Stopwatch watch;
+    auto& Q = sim.particles[surfaceHeat_];
+    const auto& V = sim.volume;
+    const std::size_t n = T.size();
     for (std::size_t a = 0; a < n; ++a) {
         const double Ta = solution_[a];
         Q[a] += dt * V[a] * (-surfaceDelta_[a] * (surfaceAlpha_[a] * Ta + surfaceBeta_[a]));
         T[a] = Ta;
     }
-    ++solves_;
-    iterations_ += lastReport_.iterations;
-    solvedThisStep_ = true;
     updateSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+void HeatConduction<Dim>::conductionPower(Simulation<Dim>& sim, const std::vector<double>& T, double dt,
+                                          std::vector<double>& power)
+{
+    Stopwatch watch;
+    auto& Q = sim.particles[surfaceHeat_];
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const std::size_t n = T.size();
+    power.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
+    for (std::size_t a = 0; a < n; ++a) {
+        double coupled = 0;
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) coupled += weight_[p] * T[nl.neighbour[p]];
+        const double Ta = T[a];
+        const double surface = -surfaceDelta_[a] * (surfaceAlpha_[a] * Ta + surfaceBeta_[a]);
+        power[a] = weightSum_[a] * Ta - coupled + surface;
+        if (dt > 0) Q[a] += dt * V[a] * surface;
+    }
+    updateSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+SolveReport HeatConduction<Dim>::solveBackwardEuler(Simulation<Dim>& sim, double dt,
+                                                    const std::vector<double>& capacity,
+                                                    const std::vector<double>& Tstart, std::vector<double>& T)
+{
+    if (!solver_) solver_ = LinearSolver::create("T", solverSettings_);
+    const auto& rho = sim.particles[sim.fields.density];
+    for (std::size_t a = 0; a < rhoC_.size(); ++a) rhoC_[a] = rho[a] * capacity[a];
+    valuesValid_ = false;
+    const double used = solveImplicit(sim, dt, Tstart);
+    (void)used;  // values were invalidated: the matrix is built with this dt
+    T.resize(Tstart.size());
+    for (std::size_t a = 0; a < T.size(); ++a) T[a] = solution_[a];
+    return lastReport_;
 }
 
 template <int Dim>

@@ -38,6 +38,18 @@ public:
     const HeatTransferOptions& options() const { return options_; }
     const ThermalProperties& properties() const { return properties_; }
 
+    // Hooks for the enthalpy model of phase change (SPEC.md section 4), which then owns the
+    // update of T: after delegateUpdate() the heat hook of this module does nothing.
+    void delegateUpdate() { updateDelegated_ = true; }
+    // power_a = sum_b w_ab (T_a - T_b) - delta_a (alpha_a T_a + beta_a) (W/m^3) on the current
+    // operator at temperatures T; with dt > 0 adds dt V_a times the surface part to surfaceHeat.
+    void conductionPower(Simulation<Dim>& sim, const std::vector<double>& T, double dt, std::vector<double>& power);
+    // Backward Euler on the current operator with per-particle capacity `capacity` from the
+    // state Tstart: rho C_a (T_a - Tstart_a)/dt = power_a(T), warm-started from the field T;
+    // T receives the solution; surfaceHeat is not touched.
+    SolveReport solveBackwardEuler(Simulation<Dim>& sim, double dt, const std::vector<double>& capacity,
+                                   const std::vector<double>& Tstart, std::vector<double>& T);
+
 private:
     // Pair conductance weights w_ab = V_b k_ab F_ab (<= 0), their row sums, the surface
     // coefficients delta_a and row scalings: rebuilt when neighbours, volumes or phases change.
@@ -47,6 +59,9 @@ private:
     void updateGershgorin();
     void explicitStep(Simulation<Dim>& sim, double dt);
     void implicitStep(Simulation<Dim>& sim, double dt);
+    // Assembles (when needed) and solves the backward-Euler system from Tstart into solution_;
+    // returns the dt the matrix was built with.
+    double solveImplicit(Simulation<Dim>& sim, double dt, const std::vector<double>& Tstart);
     void buildMatrixPattern(const Simulation<Dim>& sim);
     bool phasesChanged(const Simulation<Dim>& sim) const;
 
@@ -54,6 +69,7 @@ private:
     ThermalProperties properties_;
     LinearSolverSettings solverSettings_;
     bool phaseChangeOn_ = false;
+    bool updateDelegated_ = false;  // the enthalpy model updates T (SPEC.md section 4)
     bool neighboursMayChange_ = false;  // flow moves particles: rebuild weights every step
     double timeStepFactor_ = 1.0;
     double referenceSumF_ = 0;  // K_ref
