@@ -28,3 +28,8 @@ spherule_python_test(restartHeat restart/test_restart.py validation heatTransfer
 # (the drop spreads as its lattice stretches); CTest lists it as not run until that is fixed.
 spherule_python_test(flowEllipticalDrop flow/test_elliptical_drop.py validation 0.025 0.01 0.005)
 set_tests_properties(flowEllipticalDrop PROPERTIES DISABLED TRUE)
+# Phase change (VALIDATION.md H2; enthalpy energy balance).
+spherule_python_test(phaseStefanEffectiveCapacity phaseChange/test_stefan.py validation effectiveCapacity twoPhase)
+spherule_python_test(phaseStefanEnthalpy phaseChange/test_stefan.py validation enthalpy twoPhase)
+spherule_python_test(phaseStefanEnthalpyOnePhase phaseChange/test_stefan.py validation enthalpy onePhase)
+spherule_python_test(phaseEnergyBalance phaseChange/test_energy_balance.py validation)

@@ -198,12 +198,53 @@ void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
     Stopwatch watch;
     auto& x = sim.particles.positions();
     const auto& U = sim.particles[velocity_];
+    if (settings_.shifting) computeShift(sim, dt);
     for (std::size_t a = 0; a < x.size(); ++a) {
         if (fixed_[a]) continue;
-        x[a] += 0.5 * dt * (oldVelocity_[a] + U[a]);  // trapezoidal (SPEC.md section 5, step 5)
+        if (settings_.shifting) x[a] += shift_[a];
+        // SPEC.md section 5, step 5. The trapezoidal rule moves with a velocity the projection
+        // never made divergence-free, which grows a rigid rotation's angular momentum by
+        // dt Omega^2 / 2 per unit time (F3); the default moves with u^{n+1}.
+        if (settings_.advection == Advection::implicit)
+            x[a] += dt * U[a];
+        else
+            x[a] += 0.5 * dt * (oldVelocity_[a] + U[a]);
         sim.domain.wrap(x[a]);
     }
     advectSeconds_ += watch.seconds();
+}
+
+// Fickian particle shifting (Lind et al. 2012, with the velocity scaling of Skillen et al.
+// 2013; SPEC.md section 5): delta r_a = -D grad C_a, C_a = sum_b V_b W_ab, D = 2 h |u_a| dt,
+// so delta r vanishes with dt and its size is at most ~0.5 h^2 |grad C| at the CFL limit.
+// On gated free-surface particles grad C is mostly the truncation of the support: only the
+// part tangential to the surface (normal -grad C / |grad C|) is kept. Capped at 0.1 h.
+template <int Dim>
+void FlowModule<Dim>::computeShift(const Simulation<Dim>& sim, double dt)
+{
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const auto& U = sim.particles[velocity_];
+    const auto& gate = sim.freeSurface.gate();
+    const std::size_t n = U.size();
+    const double maxShift = 0.1 * h_;
+    shift_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        Vec<Dim> gradC = Vec<Dim>::Zero();
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) gradC += V[nl.neighbour[q]] * nl.gradW[q];
+        Vec<Dim> shift = -2.0 * h_ * maxSpeed_ * dt * gradC;
+        if (gate[a] > 0) {
+            const double norm = gradC.norm();
+            if (norm > 0) {
+                const Vec<Dim> normal = gradC / norm;
+                shift -= shift.dot(normal) * normal;
+            }
+        }
+        const double length = shift.norm();
+        if (length > maxShift) shift *= maxShift / length;
+        shift_[a] = shift;
+    }
 }
 
 template <int Dim>
@@ -243,7 +284,7 @@ void FlowModule<Dim>::describe(Log& log) const
     std::ostringstream o;
     o << "  flow                 { viscosity " << viscositySchemeName(s.viscosity) << "; viscousOperator "
       << viscousOperatorName(s.viscousOperator) << "; solidMotion " << solidMotionName(s.solidMotion)
-      << "; shifting off; }\n";
+      << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection) << "; }\n";
     o << "    solid              mu " << fmt(s.muSolid) << " Pa s\n";
     o << "    liquid             mu " << fmt(s.muLiquid) << " Pa s\n";
     o << "    viscosityMean      " << viscosityMeanName(s.viscosityMean) << '\n';
@@ -255,7 +296,8 @@ void FlowModule<Dim>::describe(Log& log) const
                        fmt(s.pRef->point[1]) + " " + fmt(s.pRef->point[2]) + ")"
                  : std::string("minimum pressure 0 (background pressure against the tensile instability)"))
       << '\n';
-    o << "    advection          trapezoidal r += dt (u^n + u^{n+1})/2\n";
+    o << "    advection          " << advectionName(s.advection)
+      << (s.advection == Advection::implicit ? " r += dt u^{n+1}\n" : " r += dt (u^n + u^{n+1})/2\n");
     o << "    linear solvers     p { solver " << s.pSolver.solver << "; preconditioner " << s.pSolver.preconditioner
       << "; tolerance " << fmt(s.pSolver.tolerance) << "; maxIter " << s.pSolver.maxIter << "; }";
     if (s.viscosity == ViscosityScheme::implicitEuler)

@@ -5,7 +5,8 @@
 //   forces:     u** = u* + dt g (gravity on)
 //   projection: PPE with the kernel-deficiency free-surface term; u^{n+1} = u** - dt grad p/rho
 //   solidMotion: fixed solids stay at rest (rigid and viscous are not available yet)
-//   advect:     r^{n+1} = r^n + dt (u^n + u^{n+1})/2, wrapped on periodic axes
+//   advect:     r^{n+1} = r^n + dt u^{n+1} (or trapezoidal), wrapped on periodic axes;
+//               with `shifting on` plus the Fickian shift of Lind et al. 2012 (SPEC.md section 5)
 // Time step (SPEC.md section 9): C_cfl h/|u|max, C_f sqrt(h/|a|max) and, with explicit
 // viscosity, the Gershgorin limit. A non-finite U or p, a failed solve or a collapsing dt
 // stops the run with a diagnosis naming the binding limit and the last residuals.
@@ -54,6 +55,7 @@ private:
     void updateLimits(const Simulation<Dim>& sim);
     std::string diagnosis(double dt) const;
     void checkFinite(const Simulation<Dim>& sim, double dt) const;
+    void computeShift(const Simulation<Dim>& sim, double dt);
 
     FlowSettings settings_;
     TimeStepFactors factors_;
@@ -64,6 +66,7 @@ private:
     VectorField velocity_;
     ScalarField pressureField_;
     std::vector<Vec<Dim>> oldVelocity_;  // u^n, for the trapezoidal advection
+    std::vector<Vec<Dim>> shift_;        // particle shifting displacement of this step
     std::vector<double> mu_;
     std::vector<char> fixed_;
     bool anyFixed_ = false;

@@ -25,12 +25,13 @@ std::string solidMotionName(SolidMotion m)
     return "?";
 }
 std::string viscosityMeanName(ViscosityMean m) { return m == ViscosityMean::harmonic ? "harmonic" : "arithmetic"; }
+std::string advectionName(Advection a) { return a == Advection::implicit ? "implicit" : "trapezoidal"; }
 
 namespace {
 
 void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
-    o.checkKeywords({"viscosity", "viscousOperator", "solidMotion", "shifting"});
+    o.checkKeywords({"viscosity", "viscousOperator", "solidMotion", "shifting", "advection"});
     s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
                       ? ViscosityScheme::implicitEuler
                       : ViscosityScheme::explicitEuler;
@@ -40,9 +41,10 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
             : ViscousOperator::momentumConserving;
     const std::string motion = o.getChoiceOr("solidMotion", {"rigid", "fixed", "viscous"}, "rigid");
     s.solidMotion = motion == "fixed" ? SolidMotion::fixed : motion == "viscous" ? SolidMotion::viscous : SolidMotion::rigid;
+    s.advection = o.getChoiceOr("advection", {"implicit", "trapezoidal"}, "implicit") == "implicit"
+                      ? Advection::implicit
+                      : Advection::trapezoidal;
     s.shifting = o.getSwitchOr("shifting", false);
-    if (s.shifting)
-        throw o.error("shifting", "particle shifting is not available in this version of Spherule yet (set it off)");
 }
 
 void readViscosities(const std::filesystem::path& caseDir, FlowSettings& s)

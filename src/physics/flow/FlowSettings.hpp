@@ -17,11 +17,14 @@ enum class ViscosityScheme { implicitEuler, explicitEuler };
 enum class ViscousOperator { laplacian, momentumConserving };
 enum class SolidMotion { rigid, fixed, viscous };
 enum class ViscosityMean { harmonic, arithmetic };
+// Position update (SPEC.md section 5, step 5): r += dt u^{n+1} (implicit) or dt (u^n + u^{n+1})/2.
+enum class Advection { implicit, trapezoidal };
 
 std::string viscositySchemeName(ViscosityScheme s);
 std::string viscousOperatorName(ViscousOperator o);
 std::string solidMotionName(SolidMotion m);
 std::string viscosityMeanName(ViscosityMean m);
+std::string advectionName(Advection a);
 
 // sphSolution `pRef { point (x y z); value v; }`: the particle nearest the point holds v.
 struct PressureReference {
@@ -34,6 +37,7 @@ struct FlowSettings {
     ViscousOperator viscousOperator = ViscousOperator::momentumConserving;
     SolidMotion solidMotion = SolidMotion::rigid;
     bool shifting = false;
+    Advection advection = Advection::implicit;
 
     double muSolid = 0, muLiquid = 0;  // Pa s
     ViscosityMean viscosityMean = ViscosityMean::harmonic;

@@ -97,9 +97,14 @@ void PhaseChange<Dim>::initialise(Simulation<Dim>& sim)
     updateStateFields(sim);
 }
 
-// Paper eq. 14-15 (SPEC.md section 4). The smoothing sum is Shepard-normalised (divided by
-// sum_b V_b W_ab, self term included) so that a truncated support at the free surface still
-// absorbs L per unit mass; on an interior lattice the normaliser is 1 to 2e-4.
+// Paper eq. 14-15 (SPEC.md section 4). Two choices beyond the paper's text, both so that a
+// particle absorbs L per unit mass as the front passes it: the smoothing sum is
+// Shepard-normalised (divided by sum_b V_b W_ab, self term included), so a truncated support
+// at the free surface still absorbs L; and L_a is added wherever it is non-zero, not only
+// while |T_a - Tm| <= dT: in a travelling front each neighbour's W_T integrates to one over
+// the passage, so the particle absorbs L sum_b V_b W_ab / sum_b V_b W_ab = L; cutting L_a off
+// outside the particle's own band loses the part its neighbours carry (measured: fronts 5%
+// fast at 25 particles per melt layer). The sensible part is C_s, C_m, C_l as in the paper.
 template <int Dim>
 void PhaseChange<Dim>::updateEffectiveCapacity(Simulation<Dim>& sim)
 {
@@ -112,22 +117,13 @@ void PhaseChange<Dim>::updateEffectiveCapacity(Simulation<Dim>& sim)
     for (std::size_t a = 0; a < n; ++a) bandWeight_[a] = curve_.bandKernel(T[a] - curve_.Tm);
     const double W0 = sim.kernel.W0();
     for (std::size_t a = 0; a < n; ++a) {
-        const double Ta = T[a];
-        if (Ta < curve_.Tm - curve_.dT) {
-            C[a] = curve_.Cs;
-            continue;
-        }
-        if (Ta > curve_.Tm + curve_.dT) {
-            C[a] = curve_.Cl;
-            continue;
-        }
         double weighted = V[a] * W0 * bandWeight_[a], shepard = V[a] * W0;
         for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
             const int b = nl.neighbour[p];
             weighted += V[b] * nl.W[p] * bandWeight_[b];
             shepard += V[b] * nl.W[p];
         }
-        C[a] = curve_.Cm() + curve_.L * weighted / shepard;
+        C[a] = curve_.sensibleCapacity(T[a]) + curve_.L * weighted / shepard;
     }
 }
 
@@ -139,11 +135,8 @@ void PhaseChange<Dim>::updateHeatingRate(Simulation<Dim>& sim)
     heat_.conductionPower(sim, T, 0.0, power_);
     heatingRate_.resize(T.size());
     for (std::size_t a = 0; a < T.size(); ++a) {
-        const double C = options_.model == PhaseChangeModel::enthalpy
-                             ? curve_.apparentCapacity(T[a])
-                             : (std::abs(T[a] - curve_.Tm) <= curve_.dT
-                                    ? curve_.Cm() + curve_.L * curve_.bandKernel(T[a] - curve_.Tm)
-                                    : curve_.sensibleCapacity(T[a]));
+        const double C = options_.model == PhaseChangeModel::enthalpy ? curve_.apparentCapacity(T[a])
+                                                                       : sim.particles[capacity_][a];
         heatingRate_[a] = std::abs(power_[a]) / (rho[a] * C);
     }
     rateKnown_ = true;
