@@ -21,13 +21,6 @@ namespace {
 // two recover the round-off lost on an ill-conditioned matrix.
 constexpr int maxRefinementSteps = 2;
 
-std::string scientific(double value)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", value);
-    return buffer;
-}
-
 // FNV-1a over the pattern arrays: catches a broken patternChanged = false promise, which
 // would otherwise factorise with a stale symbolic analysis.
 std::uint64_t patternHash(const SparseMatrix& A)
@@ -115,10 +108,10 @@ public:
         report.converged = residual <= settings_.tolerance;
         report.seconds = clock.seconds();
         if (!report.converged)
-            throw Error(prefix + "relative residual " + scientific(residual) + " after " +
+            throw Error(prefix + "relative residual " + shortNumber(residual) + " after " +
                         std::to_string(report.iterations - 1) +
                         " refinement steps misses the tolerance " +
-                        scientific(settings_.tolerance) +
+                        shortNumber(settings_.tolerance) +
                         ": the matrix is singular or very ill-conditioned");
         return report;
     }

@@ -21,13 +21,6 @@ namespace {
 constexpr double ilutDropTolerance = 1e-3;
 constexpr int ilutFillFactor = 2;
 
-std::string scientific(double value)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", value);
-    return buffer;
-}
-
 // CG with UpLo = Lower|Upper reads the whole matrix; Eigen then multiplies with the
 // transpose of the column-major storage (A^T = A), a row-major product that Eigen runs with
 // OpenMP. bench/linearSolvers measures this against an explicit row-major copy.
@@ -144,17 +137,17 @@ private:
         const bool isCG = settings_.solver == "CG";
         std::string what;
         if (!std::isfinite(report.residual))
-            what = "the residual became " + scientific(report.residual) + " after " +
+            what = "the residual became " + shortNumber(report.residual) + " after " +
                    std::to_string(report.iterations) + " iterations (breakdown)";
         else if (stalled)
-            what = "stalled at relative residual " + scientific(report.residual) + " after " +
+            what = "stalled at relative residual " + shortNumber(report.residual) + " after " +
                    std::to_string(report.iterations) + " iterations";
         else
             what = "no convergence in " + std::to_string(report.iterations) +
                    " iterations (maxIter " + std::to_string(settings_.maxIter) +
-                   "): relative residual " + scientific(report.residual);
-        what += ", tolerance " + scientific(settings_.tolerance) + ", initial residual " +
-                scientific(initialResidual);
+                   "): relative residual " + shortNumber(report.residual);
+        what += ", tolerance " + shortNumber(settings_.tolerance) + ", initial residual " +
+                shortNumber(initialResidual);
         const bool diverged = !std::isfinite(report.residual) || report.residual > initialResidual;
         if (isCG && (diverged || stalled))
             what += "; CG needs a symmetric positive definite matrix: if this one is not, use "

@@ -92,21 +92,19 @@ double relativeResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const E
 
 }  // namespace detail
 
-namespace {
-std::string shortNumber(double value)
+std::string detail::shortNumber(double value)
 {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.3g", value);
     return buffer;
 }
-}  // namespace
 
 std::string SolveReport::str() const
 {
     return system + ": " + method + ": " + std::to_string(iterations) +
            (iterations == 1 ? " iteration" : " iterations") + ", residual " +
-           shortNumber(residual) + (converged ? "" : " (not converged)") + ", " +
-           shortNumber(computeSeconds + seconds) + " s";
+           detail::shortNumber(residual) + (converged ? "" : " (not converged)") + ", " +
+           detail::shortNumber(computeSeconds + seconds) + " s";
 }
 
 void checkLinearSolverSettings(const LinearSolverSettings& settings)
@@ -122,7 +120,7 @@ void checkLinearSolverSettings(const LinearSolverSettings& settings)
         throw Error("unknown linear solver '" + settings.solver + "' (choose one of " +
                     list(solvers) + ")");
     if (settings.tolerance <= 0 || !std::isfinite(settings.tolerance))
-        throw Error("linear solver tolerance " + shortNumber(settings.tolerance) +
+        throw Error("linear solver tolerance " + detail::shortNumber(settings.tolerance) +
                     ": must be a positive number");
     if (detail::isDirectSolver(settings.solver)) return;
     if (std::find(preconditioners.begin(), preconditioners.end(), settings.preconditioner) ==

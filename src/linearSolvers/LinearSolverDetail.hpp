@@ -37,4 +37,7 @@ void checkVector(const Eigen::VectorXd& b, Eigen::Index n, const std::string& wh
 double relativeResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
                         double bNorm, Eigen::VectorXd& work);
 
+// Three significant digits, for residuals and times in diagnoses and log lines.
+std::string shortNumber(double value);
+
 }  // namespace spherule::detail
