@@ -33,3 +33,4 @@ spherule_python_test(phaseStefanEffectiveCapacity phaseChange/test_stefan.py val
 spherule_python_test(phaseStefanEnthalpy phaseChange/test_stefan.py validation enthalpy twoPhase)
 spherule_python_test(phaseStefanEnthalpyOnePhase phaseChange/test_stefan.py validation enthalpy onePhase)
 spherule_python_test(phaseEnergyBalance phaseChange/test_energy_balance.py validation)
+spherule_python_test(phaseBadInput phaseChange/test_bad_input.py validation)
