@@ -23,11 +23,16 @@ spherule_python_test(heatEnergyBalance heat/test_energy_balance.py validation)
 spherule_python_test(heatBadInput heat/test_bad_input.py validation)
 spherule_python_test(restartHeat restart/test_restart.py validation heatTransfer/freeSurfaceSquare 0.042025 0.1050625 T surfaceHeat)
 # Flow (VALIDATION.md F1-F3).
-# Free-surface flow (VALIDATION.md F1). Disabled, not loosened: 1/a is within 0.06% of the
-# reference at dx = 0.025, but the convex-hull area drifts 0.9% against the 0.5% threshold
-# (the drop spreads as its lattice stretches); CTest lists it as not run until that is fixed.
+# F1 elliptical drop at dx = 0.025 (exact projection with kernel-gradient correction, cfl 0.1):
+# 1/a within 1%, convex-hull area drift within 0.5%.
 spherule_python_test(flowEllipticalDrop flow/test_elliptical_drop.py validation 0.025 0.01 0.005)
-set_tests_properties(flowEllipticalDrop PROPERTIES DISABLED TRUE)
+# F2 Taylor-Green, Re = 100: decay-rate error <= 2%, L_inf velocity error at t = 2 <= 5% of U.
+# The suite runs 50^2 particles; VALIDATION.md names 100^2 (not yet confirmed: a bench run).
+spherule_python_test(flowTaylorGreen flow/test_taylor_green.py validation 0.02 0.02 0.05)
+# F3 rotating disc: no test yet. With projection exact the angular momentum is kept to 5e-8
+# to t = 10, but the disc does not stay a disc: it spreads from hull area 3.08 to 38 (kinetic
+# energy 0.45 of its initial value), and with the paper's PPE it blows up at t ~ 4.1; a test
+# on angular momentum alone would pass a broken result.
 # Phase change (VALIDATION.md H2; enthalpy energy balance).
 spherule_python_test(phaseStefanEffectiveCapacity phaseChange/test_stefan.py validation effectiveCapacity twoPhase)
 spherule_python_test(phaseStefanEnthalpy phaseChange/test_stefan.py validation enthalpy twoPhase)

@@ -215,8 +215,9 @@ void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
 }
 
 // Fickian particle shifting (Lind et al. 2012, with the velocity scaling of Skillen et al.
-// 2013; SPEC.md section 5): delta r_a = -D grad C_a, C_a = sum_b V_b W_ab, D = 2 h |u_a| dt,
-// so delta r vanishes with dt and its size is at most ~0.5 h^2 |grad C| at the CFL limit.
+// 2013; SPEC.md section 5): delta r_a = -D grad C_a, C_a = sum_b V_b W_ab, D = 2 h |u|max dt,
+// so delta r vanishes with dt and D is ~0.5 h^2 at the CFL limit. The global |u|max, not
+// |u_a|: the lattice degenerates first at the stagnation points, where u_a = 0.
 // On gated free-surface particles grad C is mostly the truncation of the support: only the
 // part tangential to the surface (normal -grad C / |grad C|) is kept. Capped at 0.1 h.
 template <int Dim>
@@ -228,11 +229,17 @@ void FlowModule<Dim>::computeShift(const Simulation<Dim>& sim, double dt)
     const auto& gate = sim.freeSurface.gate();
     const std::size_t n = U.size();
     const double maxShift = 0.1 * h_;
+    // Lind et al.'s anti-clumping weight 1 + 0.2 (W_ab / W(dx))^4 repels pairs closer than dx.
+    const double inverseWdx = 1.0 / sim.kernel.W(sim.dx);
     shift_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         Vec<Dim> gradC = Vec<Dim>::Zero();
-        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) gradC += V[nl.neighbour[q]] * nl.gradW[q];
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
+            const double ratio = nl.W[q] * inverseWdx;
+            const double ratio2 = ratio * ratio;
+            gradC += V[nl.neighbour[q]] * (1.0 + 0.2 * ratio2 * ratio2) * nl.gradW[q];
+        }
         Vec<Dim> shift = -2.0 * h_ * maxSpeed_ * dt * gradC;
         if (gate[a] > 0) {
             const double norm = gradC.norm();
@@ -284,13 +291,20 @@ void FlowModule<Dim>::describe(Log& log) const
     std::ostringstream o;
     o << "  flow                 { viscosity " << viscositySchemeName(s.viscosity) << "; viscousOperator "
       << viscousOperatorName(s.viscousOperator) << "; solidMotion " << solidMotionName(s.solidMotion)
-      << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection) << "; }\n";
+      << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
+      << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
+      << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; }\n";
     o << "    solid              mu " << fmt(s.muSolid) << " Pa s\n";
     o << "    liquid             mu " << fmt(s.muLiquid) << " Pa s\n";
     o << "    viscosityMean      " << viscosityMeanName(s.viscosityMean) << '\n';
     if (s.gravity) o << "    g                  (" << s.g[0] << ' ' << s.g[1] << ' ' << s.g[2] << ") m/s^2\n";
-    o << "    PPE                paper eq. 10 with u** (erratum 2), free surface by gated kernel deficiency, "
-         "p0 = 0 (p is the gauge pressure)\n";
+    if (s.projection == ProjectionScheme::exact)
+        o << "    PPE                exact: G^T M G p = G^T M u** / dt (div u^{n+1} = 0 to tolerance), free surface "
+             "by G's truncated sums, p0 = 0";
+    else
+        o << "    PPE                paper eq. 10 with u** (erratum 2), free surface by gated kernel deficiency, "
+             "p0 = 0 (p is the gauge pressure)";
+    o << (s.gradientCorrection ? "; kernel-gradient-corrected divergence and gradient\n" : "\n");
     o << "    closed domain      without free surface: right-hand side projected, gauge "
       << (s.pRef ? "pRef value " + fmt(s.pRef->value) + " Pa at the particle nearest (" + fmt(s.pRef->point[0]) + " " +
                        fmt(s.pRef->point[1]) + " " + fmt(s.pRef->point[2]) + ")"

@@ -3,7 +3,8 @@
 // section 5 (the paper's Algorithm 1 with erratum 2 fixed):
 //   viscosity:  u*  from the viscous step (Viscosity: implicit paper eq. 17 or explicit eq. 8)
 //   forces:     u** = u* + dt g (gravity on)
-//   projection: PPE with the kernel-deficiency free-surface term; u^{n+1} = u** - dt grad p/rho
+//   projection: PPE with the kernel-deficiency free-surface term (or exactly div grad, optionally
+//               kernel-gradient corrected); u^{n+1} = u** - dt grad p/rho
 //   solidMotion: fixed solids stay at rest (rigid and viscous are not available yet)
 //   advect:     r^{n+1} = r^n + dt u^{n+1} (or trapezoidal), wrapped on periodic axes;
 //               with `shifting on` plus the Fickian shift of Lind et al. 2012 (SPEC.md section 5)

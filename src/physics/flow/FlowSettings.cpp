@@ -31,7 +31,8 @@ namespace {
 
 void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
-    o.checkKeywords({"viscosity", "viscousOperator", "solidMotion", "shifting", "advection"});
+    o.checkKeywords(
+        {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection"});
     s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
                       ? ViscosityScheme::implicitEuler
                       : ViscosityScheme::explicitEuler;
@@ -45,6 +46,10 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
                       ? Advection::implicit
                       : Advection::trapezoidal;
     s.shifting = o.getSwitchOr("shifting", false);
+    s.gradientCorrection = o.getSwitchOr("gradientCorrection", false);
+    s.projection = o.getChoiceOr("projection", {"approximate", "exact"}, "approximate") == "exact"
+                       ? ProjectionScheme::exact
+                       : ProjectionScheme::approximate;
 }
 
 void readViscosities(const std::filesystem::path& caseDir, FlowSettings& s)

@@ -19,6 +19,8 @@ enum class SolidMotion { rigid, fixed, viscous };
 enum class ViscosityMean { harmonic, arithmetic };
 // Position update (SPEC.md section 5, step 5): r += dt u^{n+1} (implicit) or dt (u^n + u^{n+1})/2.
 enum class Advection { implicit, trapezoidal };
+// PPE (SPEC.md section 5): the paper's Laplacian (approximate) or div(grad) exactly.
+enum class ProjectionScheme { approximate, exact };
 
 std::string viscositySchemeName(ViscosityScheme s);
 std::string viscousOperatorName(ViscousOperator o);
@@ -38,6 +40,8 @@ struct FlowSettings {
     SolidMotion solidMotion = SolidMotion::rigid;
     bool shifting = false;
     Advection advection = Advection::implicit;
+    ProjectionScheme projection = ProjectionScheme::approximate;
+    bool gradientCorrection = false;  // kernel-gradient-corrected divergence in the PPE source
 
     double muSolid = 0, muLiquid = 0;  // Pa s
     ViscosityMean viscosityMean = ViscosityMean::harmonic;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/LU>
+
 namespace spherule {
 
 template <int Dim>
@@ -45,13 +47,15 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     surface_.resize(n);
 
     // SPEC.md section 2: div(u**)_a; section 3: d_a = (2/rho_a) gated deficiency.
+    // With gradientCorrection: tr(sum_b V_b (u_b - u_a) grad W^T L_a) = sum_b V_b (u_b - u_a) . L_a^T grad W.
+    if (settings_.gradientCorrection) computeCorrection(sim);
     double surfaceSum = 0, maxDivergence = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surfaceSum) reduction(max : maxDivergence)
     for (std::size_t a = 0; a < n; ++a) {
         double div = 0;
         for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
             const int b = nl.neighbour[q];
-            div += m[b] * (U[b] - U[a]).dot(nl.gradW[q]);
+            div += m[b] * (U[b] - U[a]).dot(correctedGradient(a, nl.gradW[q]));
         }
         divergence_[a] = div / rho[a];
         surface_[a] = 2.0 / rho[a] * deficiency[a];
@@ -87,10 +91,11 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         rhs_[pinned] = 0;
         x_.array() -= x_[pinned];
     }
+    if (settings_.projection == ProjectionScheme::exact) assembleExact(sim, U, dt, pinned);
     assemblySeconds_ += watch.seconds();
 
     watch.restart();
-    solver_->compute(matrix_.matrix(), true);
+    solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_ : matrix_.matrix(), true);
     computeSeconds_ += watch.seconds();
     watch.restart();
     report_ = solver_->solve(rhs_, x_);
@@ -100,7 +105,9 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
 
     watch.restart();
     double shift = 0;
-    if (closed_) {
+    // The exact projection's p is defined by G p itself (G of a constant is not zero on a
+    // disordered lattice): any shift would undo the projection.
+    if (closed_ && settings_.projection == ProjectionScheme::approximate) {
         if (settings_.pRef) {
             shift = settings_.pRef->value - x_[pinned];
         } else {
@@ -119,12 +126,87 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         const double pa = p[a] / (rho[a] * rho[a]);
         for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
             const int b = nl.neighbour[q];
-            g += m[b] * (pa + p[b] / (rho[b] * rho[b])) * nl.gradW[q];
+            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) +
+                         p[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
         }
         correction_[a] = g;
     }
     for (std::size_t a = 0; a < n; ++a) U[a] = fixed[a] ? Vec<Dim>::Zero() : Vec<Dim>(U[a] - dt * correction_[a]);
     correctSeconds_ += watch.seconds();
+}
+
+// Kernel-gradient correction (Bonet & Lok 1999; SPEC.md section 5): M_a = sum_b V_b (r_b - r_a)
+// grad_a W_ab^T, L_a = M_a^-1, so that sum_b V_b (f_b - f_a) L_a^T grad W is exact for a linear f
+// on any particle arrangement. A near-singular M (a particle with few neighbours) keeps L = I.
+template <int Dim>
+void PressureProjection<Dim>::computeCorrection(const Simulation<Dim>& sim)
+{
+    const auto& nl = sim.neighbours;
+    const auto& V = sim.volume;
+    const std::size_t n = nl.particles();
+    kernelCorrection_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        Matrix M = Matrix::Zero();
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q)
+            M -= V[nl.neighbour[q]] * nl.rab[q] * nl.gradW[q].transpose();
+        const double det = M.determinant();
+        kernelCorrection_[a] = det > 1e-3 ? Matrix(M.inverse()) : Matrix(Matrix::Identity());
+    }
+}
+
+// Exact projection (SPEC.md section 5): with G the symmetric pressure gradient as a matrix
+// ((G p)_a = sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab) and M = diag(m), solve
+// G^T M G p = G^T M u** / dt, so that u^{n+1} = u** - dt G p is the M-orthogonal projection:
+// G^T M u^{n+1} = 0, which for uniform rho is V_a div(u^{n+1})_a = 0 to solver tolerance (the
+// SPH divergence is the negative M-adjoint of G). The approximate PPE's Laplacian differs
+// from div(grad) on a distorted lattice, and that residual divergence grows with the
+// distortion. The free surface enters through G's truncated sums (gauge p0 = 0). A closed
+// domain pins one particle as the approximate path does.
+template <int Dim>
+void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U, double dt,
+                                             std::size_t pinned)
+{
+    const auto& nl = sim.neighbours;
+    const auto& m = sim.particles[sim.fields.mass];
+    const auto& rho = sim.particles[sim.fields.density];
+    const std::size_t n = U.size();
+    triplets_.clear();
+    triplets_.reserve(static_cast<std::size_t>(Dim) * (nl.pairs() + n));
+    for (std::size_t a = 0; a < n; ++a) {
+        // Rows scaled by sqrt(m_a): B = M^(1/2) G, B^T B = G^T M G.
+        const double scale = std::sqrt(m[a]);
+        Vec<Dim> diagonal = Vec<Dim>::Zero();
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
+            const int b = nl.neighbour[q];
+            diagonal += m[b] / (rho[a] * rho[a]) * correctedGradient(a, nl.gradW[q]);
+            if (static_cast<std::size_t>(b) == pinned) continue;
+            const Vec<Dim> entry = scale * m[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]);
+            for (int d = 0; d < Dim; ++d)
+                triplets_.emplace_back(static_cast<int>(a) * Dim + d, b, entry[d]);
+        }
+        if (a == pinned) continue;
+        for (int d = 0; d < Dim; ++d)
+            triplets_.emplace_back(static_cast<int>(a) * Dim + d, static_cast<int>(a), scale * diagonal[d]);
+    }
+    const auto rows = static_cast<Eigen::Index>(n) * Dim, columns = static_cast<Eigen::Index>(n);
+    scaledGradient_.resize(rows, columns);
+    scaledGradient_.setFromTriplets(triplets_.begin(), triplets_.end());
+    exactMatrix_ = SparseMatrix(scaledGradient_.transpose()) * scaledGradient_;
+    // Checkerboard pressure modes have G p = 0 (they do not move anything): a relative
+    // 1e-10 of the diagonal keeps the preconditioner's factorisation defined.
+    double maxDiagonal = 0;
+    for (Eigen::Index i = 0; i < columns; ++i) maxDiagonal = std::max(maxDiagonal, exactMatrix_.coeff(i, i));
+    for (Eigen::Index i = 0; i < columns; ++i) exactMatrix_.coeffRef(i, i) += 1e-10 * maxDiagonal;
+    const auto pin = static_cast<Eigen::Index>(pinned);
+    if (pinned < n) exactMatrix_.coeffRef(pin, pin) = maxDiagonal;
+    exactMatrix_.makeCompressed();
+    scaledVelocity_.resize(rows);
+    for (std::size_t a = 0; a < n; ++a)
+        for (int d = 0; d < Dim; ++d)
+            scaledVelocity_[static_cast<Eigen::Index>(a) * Dim + d] = std::sqrt(m[a]) * U[a][d] / dt;
+    rhs_ = scaledGradient_.transpose() * scaledVelocity_;
+    if (pinned < n) rhs_[pin] = 0;
 }
 
 template class PressureProjection<2>;

@@ -16,6 +16,11 @@
 // zero (a background pressure: with p_a + p_b < 0 the symmetric gradient attracts and the
 // particles clump, the tensile instability), or to sphSolution pRef's value at the particle
 // nearest pRef's point.
+// Options (SPEC.md section 5): `projection exact` replaces the Laplacian by G^T M G (G the
+// symmetric gradient as a matrix), so that u^{n+1} is divergence-free to solver tolerance;
+// `gradientCorrection on` uses L_a^T grad W (L_a = M_a^-1, Bonet & Lok) in the divergence
+// and in the symmetric gradient (its negative adjoint), exact for linear fields on a
+// distorted lattice. The exact closed-domain path is not shifted (G of a constant is not 0).
 #include <memory>
 #include <vector>
 
@@ -49,7 +54,15 @@ public:
     std::string method() const { return solver_->method(); }
 
 private:
+    using Matrix = Eigen::Matrix<double, Dim, Dim>;
     std::size_t referenceParticle(const Simulation<Dim>& sim) const;
+    void computeCorrection(const Simulation<Dim>& sim);
+    // L_c^T grad W (gradientCorrection on), else grad W.
+    Vec<Dim> correctedGradient(std::size_t c, const Vec<Dim>& gradW) const
+    {
+        return settings_.gradientCorrection ? Vec<Dim>(kernelCorrection_[c].transpose() * gradW) : gradW;
+    }
+    void assembleExact(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U, double dt, std::size_t pinned);
 
     FlowSettings settings_;
     std::unique_ptr<LinearSolver> solver_;
@@ -57,6 +70,11 @@ private:
     std::vector<double> divergence_, surface_;
     Eigen::VectorXd rhs_, x_;
     std::vector<Vec<Dim>> correction_;
+    std::vector<Matrix> kernelCorrection_;
+    std::vector<Eigen::Triplet<double>> triplets_;     // exact projection: M^(1/2) G
+    Eigen::SparseMatrix<double, Eigen::RowMajor> scaledGradient_;
+    SparseMatrix exactMatrix_;                         // G^T M G
+    Eigen::VectorXd scaledVelocity_;                   // M^(1/2) u** / dt  // L_a = M_a^-1 (gradientCorrection on)
     SolveReport report_;
     bool closed_ = false;
     double maxDivergence_ = 0;
