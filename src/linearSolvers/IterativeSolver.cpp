@@ -85,18 +85,11 @@ public:
     SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override
     {
         const Stopwatch clock;
-        SolveReport report;
-        report.system = systemName_;
-        report.method = method();
-        report.computeSeconds = computeSeconds_;
-        const std::string prefix = diagnosisPrefix(systemName_, report.method);
-        if (matrix_ == nullptr) throw Error(prefix + "solve() called before a successful compute()");
-        checkVector(b, size_, "right-hand side", prefix);
-
-        const double bNorm = b.norm();
-        if (bNorm == 0) {
-            x.setZero(size_);
-            report.converged = true;
+        SolveStart start = startSolve(systemName_, method(), computeSeconds_, matrix_, b, x);
+        SolveReport& report = start.report;
+        const std::string& prefix = start.prefix;
+        const double bNorm = start.bNorm;
+        if (start.done) {
             report.seconds = clock.seconds();
             return report;
         }

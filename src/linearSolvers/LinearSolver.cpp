@@ -92,6 +92,26 @@ double relativeResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const E
 
 }  // namespace detail
 
+detail::SolveStart detail::startSolve(const std::string& systemName, const std::string& method,
+                                      double computeSeconds, const SparseMatrix* A, const Eigen::VectorXd& b,
+                                      Eigen::VectorXd& x)
+{
+    SolveStart start;
+    start.report.system = systemName;
+    start.report.method = method;
+    start.report.computeSeconds = computeSeconds;
+    start.prefix = diagnosisPrefix(systemName, method);
+    if (A == nullptr) throw Error(start.prefix + "solve() called before a successful compute()");
+    checkVector(b, A->rows(), "right-hand side", start.prefix);
+    start.bNorm = b.norm();
+    if (start.bNorm == 0) {
+        x.setZero(A->rows());
+        start.report.converged = true;
+        start.done = true;
+    }
+    return start;
+}
+
 std::string detail::shortNumber(double value)
 {
     char buffer[32];

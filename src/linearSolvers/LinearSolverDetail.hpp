@@ -37,6 +37,17 @@ void checkVector(const Eigen::VectorXd& b, Eigen::Index n, const std::string& wh
 double relativeResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
                         double bNorm, Eigen::VectorXd& work);
 
+// What every solve() does first: the report's identity, the checks that compute() ran and
+// that b is finite and of the matrix's size, and b = 0 answered by x = 0 (`done`).
+struct SolveStart {
+    SolveReport report;
+    std::string prefix;  // diagnosisPrefix of this solver
+    double bNorm = 0;
+    bool done = false;
+};
+SolveStart startSolve(const std::string& systemName, const std::string& method, double computeSeconds,
+                      const SparseMatrix* A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
 // Three significant digits, for residuals and times in diagnoses and log lines.
 std::string shortNumber(double value);
 
