@@ -2,12 +2,13 @@
 (tutorials/phaseChange/stefanSlab, two-phase, St_l = St_s = 0.1, dT = 0.05 (Tw - Tm)) with
 implicit heat at a fixed step dt = 1, 3, 10, 30, 100 x the explicit limit (the Gershgorin bound
 of the assembled heat operator the solver prints, SPEC.md 4), for effectiveCapacity and
-enthalpy (--adaptive adds a reference run with the solver's own dt). Measures the front error against the analytical solution at the end (as the
+enthalpy (effectiveCapacity with its default latentSpreading none, effectiveCapacityKernel with
+the paper's kernel spreading; --adaptive adds a reference run with the solver's own dt). Measures the front error against the analytical solution at the end (as the
 validation test does) and the energy-balance error |change of sensible + latent energy -
 surface heat| / surface heat from the volumeIntegrate columns, and the solver's wall time.
 
     /usr/bin/python3 bench/phaseChange/benchStefanDt.py [--spacing DX] [--multiples 1,3,10,30,100] [--adaptive] [--replot]
-                                                       [--models effectiveCapacity,enthalpy] [--out DIR]
+                                                       [--models effectiveCapacity,effectiveCapacityKernel,enthalpy] [--out DIR]
 
 --spacing coarsens the slab for the sweep (the tutorial has 0.0075 m); the periodic width
 stays 8 spacings. Needs the build's bin directory (SPHERULE_BUILD, default build/). Writes
@@ -37,10 +38,20 @@ def stefan_module(case):
     return module
 
 
+# Model names of the sweep: the phaseChange entries each sets.
+MODELS = {
+    "effectiveCapacity": [("phaseChange.model", "effectiveCapacity")],
+    "effectiveCapacityKernel": [("phaseChange.model", "effectiveCapacity"), ("phaseChange.latentSpreading", "kernel")],
+    "enthalpy": [("phaseChange.model", "enthalpy")],
+}
+
+
 def prepare(root, name, model, spacing):
     case = casekit.copy_case("phaseChange/stefanSlab", name=name, root=root)
     width = 8 * spacing
-    for f, k, v in [("constant/physicsProperties", "phaseChange.model", model),
+    for k, v in MODELS[model]:
+        casekit.set_entry(case, "constant/physicsProperties", k, v)
+    for f, k, v in [
                     ("constant/physicsProperties", "heatTransfer.scheme", "implicit"),
                     ("system/particleDict", "spacing", repr(spacing)),
                     ("system/particleDict", "regions.slab.max", "(3 %r 0)" % width),
@@ -139,7 +150,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--spacing", type=float, default=0.015)
     parser.add_argument("--multiples", default="1,3,10,30,100")
-    parser.add_argument("--models", default="effectiveCapacity,enthalpy")
+    parser.add_argument("--models", default="effectiveCapacity,effectiveCapacityKernel,enthalpy",
+                        help="of " + ", ".join(MODELS) + " (effectiveCapacityKernel: latentSpreading kernel, paper eq. 14)")
     parser.add_argument("--adaptive", action="store_true",
                         help="add a reference run per model with the solver's own dt (x = 0 in the table)")
     parser.add_argument("--replot", action="store_true", help="redraw DIR/stefan_dt.png from DIR/stefan_dt.csv")

@@ -26,10 +26,15 @@ PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange)
     PhaseChangeOptions o;
     if (!phaseChange.options) return o;
     const Dictionary& d = *phaseChange.options;
-    d.checkKeywords({"model", "tolerance", "maxIter"});
+    d.checkKeywords({"model", "latentSpreading", "tolerance", "maxIter"});
     o.model = d.getChoiceOr("model", {"effectiveCapacity", "enthalpy"}, "effectiveCapacity") == "enthalpy"
                   ? PhaseChangeModel::enthalpy
                   : PhaseChangeModel::effectiveCapacity;
+    o.latentSpreading = d.getChoiceOr("latentSpreading", {"none", "kernel"}, "none") == "kernel"
+                            ? LatentSpreading::kernel
+                            : LatentSpreading::none;
+    if (o.model == PhaseChangeModel::enthalpy && d.found("latentSpreading"))
+        throw d.error("latentSpreading", "applies to model effectiveCapacity only");
     o.tolerance = d.getScalarOr("tolerance", o.tolerance);
     if (!(o.tolerance > 0)) throw d.error("tolerance", "must be positive");
     o.maxIter = d.getIntOr("maxIter", o.maxIter);
@@ -97,14 +102,16 @@ void PhaseChange<Dim>::initialise(Simulation<Dim>& sim)
     updateStateFields(sim);
 }
 
-// Paper eq. 14-15 (SPEC.md section 4). Two choices beyond the paper's text, both so that a
-// particle absorbs L per unit mass as the front passes it: the smoothing sum is
-// Shepard-normalised (divided by sum_b V_b W_ab, self term included), so a truncated support
-// at the free surface still absorbs L; and L_a is added wherever it is non-zero, not only
-// while |T_a - Tm| <= dT: in a travelling front each neighbour's W_T integrates to one over
-// the passage, so the particle absorbs L sum_b V_b W_ab / sum_b V_b W_ab = L; cutting L_a off
-// outside the particle's own band loses the part its neighbours carry (measured: fronts 5%
-// fast at 25 particles per melt layer). The sensible part is C_s, C_m, C_l as in the paper.
+// Paper eq. 15 (SPEC.md section 4): C = C_sensible(T_a) + L W_T(T_a - Tm). With
+// `latentSpreading none` (the default) W_T is the particle's own: each particle then absorbs
+// exactly L as it crosses the band (up to the time step). With `latentSpreading kernel` it is
+// the paper's eq. 14 sum of the neighbours' W_T, Shepard-normalised (divided by
+// sum_b V_b W_ab, self term included, so that a truncated support at the free surface still
+// absorbs L) and added wherever it is non-zero (the paper's cut-off outside the particle's own
+// band ran the front 5.4% fast). The spread sum is not a total derivative of the particle's
+// own enthalpy, so it absorbs latent heat twice where a neighbour sits in the band while the
+// particle waits at its edge: a solid started at Tm - dT took 11% more heat than its enthalpy
+// gained, and its front lagged 2.6% (SPEC.md section 4).
 template <int Dim>
 void PhaseChange<Dim>::updateEffectiveCapacity(Simulation<Dim>& sim)
 {
@@ -115,6 +122,10 @@ void PhaseChange<Dim>::updateEffectiveCapacity(Simulation<Dim>& sim)
     const std::size_t n = T.size();
     bandWeight_.resize(n);
     for (std::size_t a = 0; a < n; ++a) bandWeight_[a] = curve_.bandKernel(T[a] - curve_.Tm);
+    if (options_.latentSpreading == LatentSpreading::none) {
+        for (std::size_t a = 0; a < n; ++a) C[a] = curve_.sensibleCapacity(T[a]) + curve_.L * bandWeight_[a];
+        return;
+    }
     const double W0 = sim.kernel.W0();
     for (std::size_t a = 0; a < n; ++a) {
         double weighted = V[a] * W0 * bandWeight_[a], shepard = V[a] * W0;
@@ -316,6 +327,8 @@ void PhaseChange<Dim>::describe(Log& log) const
     std::ostringstream o;
     const bool enthalpy = options_.model == PhaseChangeModel::enthalpy;
     o << "  phaseChange          { model " << (enthalpy ? "enthalpy" : "effectiveCapacity");
+    if (!enthalpy)
+        o << "; latentSpreading " << (options_.latentSpreading == LatentSpreading::kernel ? "kernel" : "none");
     if (enthalpy) o << "; tolerance " << fmt(options_.tolerance) << "; maxIter " << options_.maxIter;
     o << "; }\n";
     o << "    melting band       [" << fmt(curve_.Tm - curve_.dT) << ", " << fmt(curve_.Tm + curve_.dT) << "] K (Tm "
@@ -329,7 +342,11 @@ void PhaseChange<Dim>::describe(Log& log) const
                             : "forward Euler in H (heat dt limit from the sensible capacity)")
           << '\n';
     } else {
-        o << "    band kernel        1D Wendland C2 on [-dT, dT], Shepard-normalised smoothing (paper eq. 14-15)\n";
+        o << "    band kernel        1D Wendland C2 on [-dT, dT], "
+          << (options_.latentSpreading == LatentSpreading::kernel
+                  ? "spread by W, Shepard-normalised (paper eq. 14-15)"
+                  : "the particle's own temperature (paper eq. 15)")
+          << '\n';
         o << "    latentBand dt      " << fmt(latentBandFactor_) << " dT per step at the current heating rate\n";
     }
     const double dTw = std::abs(heat_.properties().T0 - curve_.Tm);

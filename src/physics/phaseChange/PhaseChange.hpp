@@ -12,11 +12,17 @@
 namespace spherule {
 
 enum class PhaseChangeModel { effectiveCapacity, enthalpy };
+// Where the effective-capacity model takes the band weight W_T from: the particle's own
+// temperature (none), or the kernel-smoothed band weights of its neighbours (kernel, paper
+// eq. 14). SPEC.md section 4 gives the measurements behind the default.
+enum class LatentSpreading { none, kernel };
 
-// `phaseChange on;` or `phaseChange { model effectiveCapacity|enthalpy; tolerance; maxIter; }`
+// `phaseChange on;` or
+// `phaseChange { model effectiveCapacity|enthalpy; latentSpreading none|kernel; tolerance; maxIter; }`
 // (tolerance and maxIter: the Picard iteration of the implicit enthalpy step).
 struct PhaseChangeOptions {
     PhaseChangeModel model = PhaseChangeModel::effectiveCapacity;
+    LatentSpreading latentSpreading = LatentSpreading::none;
     double tolerance = 1e-10;  // on max |H^{k+1} - H^k| relative to L + 2 C_m dT
     long long maxIter = 100;
 };

@@ -1,6 +1,7 @@
 """Stefan slab (VALIDATION.md H2): tutorials/phaseChange/stefanSlab as committed, with the
 model and the initial solid temperature chosen by the arguments:
-  test_stefan.py effectiveCapacity|enthalpy twoPhase|onePhase
+  test_stefan.py effectiveCapacity|enthalpy twoPhase|onePhase [none|kernel]
+(the third: effectiveCapacity's latentSpreading, default the solver's, none; SPEC.md 4)
 twoPhase: T_s0 from the tutorial (St_l = St_s = 0.1, lambda 0.189134); onePhase: T_s0 = Tm - dT
 (SPEC.md 4), compared with the two-phase solution for that T_s0 (lambda by bisection).
 Thresholds: front error <= 1% (dT = 0.05 (Tw - Tm)), liquid theta relative L2 <= 2%, at least
@@ -30,6 +31,9 @@ def main():
     model_name, variant = sys.argv[1], sys.argv[2]
     case = casekit.copy_case("phaseChange/stefanSlab", name="stefan")
     casekit.set_entry(case, "constant/physicsProperties", "phaseChange.model", model_name)
+    if len(sys.argv) > 3:
+        casekit.set_entry(case, "constant/physicsProperties", "phaseChange.latentSpreading", sys.argv[3])
+        model_name += " latentSpreading " + sys.argv[3]
     stefan = stefan_module(case)
     if variant == "onePhase":
         Tm = stefan.entry(case, "constant/thermophysicalProperties", "Tm")
