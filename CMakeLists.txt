@@ -23,6 +23,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)
+find_package(Hypre REQUIRED)      # BoomerAMG preconditioner (Debian: libhypre-dev)
 find_package(MuParser REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)

@@ -1,6 +1,8 @@
 #pragma once
 // Plain logging to an output stream (std::cout by default): the solver log of CASES.md.
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <iosfwd>
 #include <string>
 
@@ -17,18 +19,36 @@ private:
     std::ostream& out_;
 };
 
-// Wall-clock stopwatch for the timing summary.
+// Stopwatch for the timing summary: wall clock, or the process CPU time (all threads) when
+// the environment has SPHERULE_CLOCK=cpu - the steady measure for benchmarks on a machine
+// shared with other work (bench/flow), where wall time counts the other jobs' share.
 class Stopwatch {
 public:
-    Stopwatch() : start_(std::chrono::steady_clock::now()) {}
-    double seconds() const
+    Stopwatch() : start_(now()) {}
+    double seconds() const { return now() - start_; }
+    void restart() { start_ = now(); }
+
+    static bool measuresCpuTime()
     {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        static const bool cpu = [] {
+            const char* clock = std::getenv("SPHERULE_CLOCK");
+            return clock != nullptr && std::string(clock) == "cpu";
+        }();
+        return cpu;
     }
-    void restart() { start_ = std::chrono::steady_clock::now(); }
 
 private:
-    std::chrono::steady_clock::time_point start_;
+    static double now()
+    {
+        if (measuresCpuTime()) {
+            timespec t{};
+            clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+            return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+        }
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    }
+
+    double start_;
 };
 
 }  // namespace spherule

@@ -3,5 +3,6 @@ add_library(spherule_functionObjects
     FieldMinMax.cpp
     VolumeIntegrate.cpp
     KineticEnergy.cpp
+    Shape.cpp
 )
-target_link_libraries(spherule_functionObjects PUBLIC spherule_particles spherule_neighbours spherule_io)
+target_link_libraries(spherule_functionObjects PUBLIC spherule_particles spherule_neighbours spherule_operators spherule_io)

@@ -4,6 +4,7 @@
 
 #include "functionObjects/FieldMinMax.hpp"
 #include "functionObjects/KineticEnergy.hpp"
+#include "functionObjects/Shape.hpp"
 #include "functionObjects/VolumeIntegrate.hpp"
 
 namespace spherule {
@@ -52,12 +53,13 @@ template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Dictionary& controlDict,
                                                                         const std::filesystem::path& outputDir,
                                                                         const std::string& startTimeName,
-                                                                        const ParticleSet<Dim>& particles)
+                                                                        const ParticleSet<Dim>& particles,
+                                                                        const SphGeometry<Dim>& geometry)
 {
     std::vector<std::unique_ptr<FunctionObject<Dim>>> objects;
     if (!controlDict.found("functions")) return objects;
     const Dictionary& functions = controlDict.subDict("functions");
-    const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy"};
+    const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy", "shape"};
     for (const std::string& name : functions.keys()) {
         if (!functions.isDict(name)) throw functions.error(name, "expected a function-object sub-dictionary");
         const Dictionary& dict = functions.subDict(name);
@@ -69,6 +71,8 @@ std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Di
             objects.push_back(std::make_unique<VolumeIntegrate<Dim>>(name, dict, file, particles));
         else if (type == "kineticEnergy")
             objects.push_back(std::make_unique<KineticEnergy<Dim>>(name, dict, file, particles));
+        else if (type == "shape")
+            objects.push_back(std::make_unique<Shape<Dim>>(name, dict, file, particles, geometry));
     }
     return objects;
 }
@@ -78,10 +82,12 @@ template class FunctionObject<3>;
 template std::vector<std::unique_ptr<FunctionObject<2>>> createFunctionObjects(const Dictionary&,
                                                                               const std::filesystem::path&,
                                                                               const std::string&,
-                                                                              const ParticleSet<2>&);
+                                                                              const ParticleSet<2>&,
+                                                                              const SphGeometry<2>&);
 template std::vector<std::unique_ptr<FunctionObject<3>>> createFunctionObjects(const Dictionary&,
                                                                               const std::filesystem::path&,
                                                                               const std::string&,
-                                                                              const ParticleSet<3>&);
+                                                                              const ParticleSet<3>&,
+                                                                              const SphGeometry<3>&);
 
 }  // namespace spherule

@@ -8,9 +8,24 @@
 
 #include "io/DatWriter.hpp"
 #include "io/Dictionary.hpp"
+#include "kernels/Kernel.hpp"
+#include "neighbours/NeighbourList.hpp"
+#include "operators/FreeSurface.hpp"
 #include "particles/ParticleSet.hpp"
 
 namespace spherule {
+
+// The case's SPH discretisation, for function objects that evaluate SPH sums themselves
+// (shape builds its own neighbour list at the current positions).
+template <int Dim>
+struct SphGeometry {
+    Kernel<Dim> kernel;
+    double dx = 0;    // initial particle spacing
+    double eta2 = 0;  // SPEC.md section 0
+    FreeSurfaceSettings freeSurface;
+    DomainBox<Dim> domain;
+    bool phaseActive = false;  // the phase field means solid/liquid (phase change or flow on)
+};
 
 template <int Dim>
 struct FunctionObjectContext {
@@ -72,6 +87,7 @@ template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Dictionary& controlDict,
                                                                         const std::filesystem::path& outputDir,
                                                                         const std::string& startTimeName,
-                                                                        const ParticleSet<Dim>& particles);
+                                                                        const ParticleSet<Dim>& particles,
+                                                                        const SphGeometry<Dim>& geometry);
 
 }  // namespace spherule

@@ -7,6 +7,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "linearSolvers/AmgPreconditioner.hpp"
 #include "linearSolvers/LinearSolverDetail.hpp"
 
 namespace spherule::detail {
@@ -35,6 +36,14 @@ using BiCGSTAB = Eigen::BiCGSTAB<SparseMatrix, Preconditioner>;
 // against 191 s; bench/linearSolvers).
 using IncompleteCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
+// Eigen's solver with access to its protected grab(): a new matrix for the Krylov iteration
+// while the preconditioner stays the one built for an earlier matrix.
+template <class Solver>
+class KeepingSolver : public Solver {
+public:
+    void setMatrixKeepingPreconditioner(const SparseMatrix& A) { this->grab(A); }
+};
+
 template <class EigenSolver>
 class IterativeSolver final : public LinearSolver {
 public:
@@ -54,6 +63,18 @@ public:
         const std::string prefix = diagnosisPrefix(systemName_, method());
         matrix_ = nullptr;  // no solve with a stale matrix after a failed compute()
         checkMatrix(A, prefix);
+        // settings.reusePreconditioner: keep the last preconditioner while it still pays.
+        const bool degraded = freshIterations_ >= 0 && lastIterations_ > 2 * freshIterations_ + 2;
+        if (built_ && A.rows() == size_ && reuses_ < settings_.reusePreconditioner && !degraded) {
+            solver_.setMatrixKeepingPreconditioner(A);
+            ++reuses_;
+            matrix_ = &A;
+            nonZeros_ = A.nonZeros();
+            analysed_ = false;  // the preconditioner's analysis belongs to an older pattern
+            computeSeconds_ = clock.seconds();
+            return;
+        }
+        built_ = false;
         // A changed size or count means a changed pattern whatever the caller promised.
         if constexpr (std::is_same_v<typename EigenSolver::Preconditioner, Eigen::IncompleteLUT<double>>) {
             // Eigen 3.4's solver reads IncompleteLUT's status before its first
@@ -63,11 +84,14 @@ public:
             solver_.compute(A);
             analysed_ = true;
         } else {
-            if (patternChanged || !analysed_ || A.rows() != size_ || A.nonZeros() != nonZeros_) {
-                analysed_ = false;
-                solver_.analyzePattern(A);
-                analysed_ = true;
-            }
+            // Analysed at every compute, whatever patternChanged says: these analyses are
+            // trivial (natural ordering, a size), and skipping Eigen's incomplete-Cholesky
+            // analysis changes its next factor (it refills the old factor's storage), which
+            // moved flowRigidFreeFallDisc off its 1e-10 exactness.
+            (void)patternChanged;
+            analysed_ = false;
+            solver_.analyzePattern(A);
+            analysed_ = true;
             solver_.factorize(A);
         }
         if (solver_.info() != Eigen::Success)
@@ -79,6 +103,9 @@ public:
         matrix_ = &A;
         size_ = A.rows();
         nonZeros_ = A.nonZeros();
+        built_ = true;
+        reuses_ = 0;
+        freshIterations_ = -1;  // set by the next solve
         computeSeconds_ = clock.seconds();
     }
 
@@ -120,6 +147,17 @@ public:
         report.residual = residual;
         report.converged = residual <= tolerance;
         report.seconds = clock.seconds();
+        if (freshIterations_ < 0) freshIterations_ = report.iterations;
+        lastIterations_ = report.iterations;
+        if (!report.converged && reuses_ > 0) {
+            // A kept preconditioner fell short: rebuild it for this matrix and go on from x.
+            reuses_ = settings_.reusePreconditioner;
+            compute(*matrix_, true);
+            SolveReport retry = solve(b, x);
+            retry.iterations += report.iterations;
+            retry.seconds += report.seconds;
+            return retry;
+        }
         if (!report.converged) throw Error(prefix + diagnosis(report, initialResidual, stalled));
         return report;
     }
@@ -151,9 +189,13 @@ private:
         return what;
     }
 
-    EigenSolver solver_;
+    KeepingSolver<EigenSolver> solver_;
     const SparseMatrix* matrix_ = nullptr;  // the caller's A (see LinearSolver::compute)
     bool analysed_ = false;
+    bool built_ = false;       // the preconditioner was built by a successful compute()
+    int reuses_ = 0;           // compute() calls since the preconditioner was built
+    int freshIterations_ = -1;  // iterations of the first solve after the build
+    int lastIterations_ = 0;
     Eigen::Index size_ = 0;
     Eigen::Index nonZeros_ = 0;
     double computeSeconds_ = 0;
@@ -176,6 +218,7 @@ std::unique_ptr<LinearSolver> makeIterativeSolver(const std::string& systemName,
         if (preconditioner == "jacobi") return make<ConjugateGradient<Eigen::DiagonalPreconditioner<double>>>(systemName, settings);
         if (preconditioner == "incompleteCholesky") return make<ConjugateGradient<IncompleteCholesky>>(systemName, settings);
         if (preconditioner == "none") return make<ConjugateGradient<Eigen::IdentityPreconditioner>>(systemName, settings);
+        if (preconditioner == "amg") return make<ConjugateGradient<AmgPreconditioner>>(systemName, settings);
     }
     if (settings.solver == "BiCGSTAB") {
         if (preconditioner == "ILUT") return make<BiCGSTAB<Eigen::IncompleteLUT<double>>>(systemName, settings);

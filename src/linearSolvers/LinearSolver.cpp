@@ -19,7 +19,7 @@ const std::vector<std::string>& linearSolverNames()
 
 const std::vector<std::string>& preconditionerNames()
 {
-    static const std::vector<std::string> names{"jacobi", "incompleteCholesky", "ILUT", "none"};
+    static const std::vector<std::string> names{"jacobi", "incompleteCholesky", "ILUT", "amg", "none"};
     return names;
 }
 
@@ -42,6 +42,9 @@ std::string incompatibility(const std::string& solver, const std::string& precon
     if (solver == "BiCGSTAB" && preconditioner == "incompleteCholesky")
         return "incompleteCholesky assumes a symmetric matrix, which BiCGSTAB is kept for not "
                "having; use ILUT or jacobi, or CG with incompleteCholesky";
+    if (solver == "BiCGSTAB" && preconditioner == "amg")
+        return "amg (BoomerAMG) is offered for the symmetric positive definite systems of CG; use "
+               "ILUT or jacobi with BiCGSTAB, or CG with amg";
     return {};
 }
 
@@ -153,6 +156,9 @@ void checkLinearSolverSettings(const LinearSolverSettings& settings)
     if (settings.maxIter < 1)
         throw Error("linear solver maxIter " + std::to_string(settings.maxIter) +
                     ": must be at least 1");
+    if (settings.reusePreconditioner < 0)
+        throw Error("linear solver reusePreconditioner " + std::to_string(settings.reusePreconditioner) +
+                    ": must be at least 0");
 }
 
 std::unique_ptr<LinearSolver> LinearSolver::create(const std::string& systemName,

@@ -1,6 +1,7 @@
 #pragma once
 // Sparse linear solvers for the SPH systems of SPEC.md sections 4-6 (implicit heat, pressure
-// Poisson, implicit viscosity): Eigen CG/BiCGSTAB with preconditioners, CHOLMOD, UMFPACK.
+// Poisson, implicit viscosity): Eigen CG/BiCGSTAB with preconditioners (hypre BoomerAMG among
+// them), CHOLMOD, UMFPACK.
 // Chosen per system in system/sphSolution (CASES.md); every solve returns a SolveReport for
 // the log, and a solve that does not converge throws spherule::Error with a diagnosis.
 #include <Eigen/Core>
@@ -17,13 +18,19 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 struct LinearSolverSettings {
     std::string solver = "CG";                          // CG | BiCGSTAB | CHOLMOD | UMFPACK
-    std::string preconditioner = "incompleteCholesky";  // jacobi | incompleteCholesky | ILUT | none
+    std::string preconditioner = "incompleteCholesky";  // jacobi | incompleteCholesky | ILUT | amg | none
     double tolerance = 1e-8;                            // relative residual |b - Ax| / |b|
     int maxIter = 1000;                                 // iterative solvers only
+    // Iterative solvers only: how many compute() calls in a row may keep the preconditioner
+    // built for an earlier matrix (0: rebuild at every compute). A kept preconditioner is
+    // still a fixed SPD operator for CG, so the solve meets the tolerance on the new matrix,
+    // in more iterations; it is rebuilt early when a solve needs more than twice the
+    // iterations of the first solve after the last rebuild.
+    int reusePreconditioner = 0;
 };
 
 // Reads one sub-dictionary of system/sphSolution (p, U or T). Entries solver,
-// preconditioner, tolerance, maxIter are optional. Without `preconditioner` the solver's
+// preconditioner, tolerance, maxIter, reusePreconditioner are optional. Without `preconditioner` the solver's
 // natural one is taken: incompleteCholesky for CG, ILUT for BiCGSTAB, none for the direct
 // solvers. Unknown keywords, unknown names, incompatible pairs (CG with ILUT, BiCGSTAB with
 // incompleteCholesky, a direct solver with a preconditioner), tolerance <= 0 and maxIter < 1
@@ -58,8 +65,9 @@ public:
 
     // Prepares for A (symmetric positive definite for CG and CHOLMOD; CG reads both
     // triangles, CHOLMOD the lower one). patternChanged = false promises the sparsity
-    // pattern equals the previous call's: direct solvers then skip the symbolic analysis,
-    // preconditioners keep their ordering. The solver keeps a reference to A (as Eigen's
+    // pattern equals the previous call's: direct solvers then skip the symbolic analysis
+    // (a pattern hash catches a broken promise); the iterative solvers' analyses are cheap
+    // and always rerun. The solver keeps a reference to A (as Eigen's
     // solvers do): A must stay alive and unchanged until the next compute().
     // Throws on a non-square or non-finite A and on a failed factorisation.
     virtual void compute(const SparseMatrix& A, bool patternChanged) = 0;

@@ -10,7 +10,7 @@
 namespace spherule::detail {
 
 const std::vector<std::string>& linearSolverNames();      // CG BiCGSTAB CHOLMOD UMFPACK
-const std::vector<std::string>& preconditionerNames();    // jacobi incompleteCholesky ILUT none
+const std::vector<std::string>& preconditionerNames();    // jacobi incompleteCholesky ILUT amg none
 bool isDirectSolver(const std::string& solver);
 // The preconditioner taken when a dictionary names none.
 std::string defaultPreconditioner(const std::string& solver);

@@ -9,7 +9,7 @@ namespace spherule {
 
 LinearSolverSettings readLinearSolverSettings(const Dictionary& dict)
 {
-    dict.checkKeywords({"solver", "preconditioner", "tolerance", "maxIter"});
+    dict.checkKeywords({"solver", "preconditioner", "tolerance", "maxIter", "reusePreconditioner"});
     LinearSolverSettings settings;
     settings.solver = dict.getChoiceOr("solver", detail::linearSolverNames(), settings.solver);
 
@@ -35,6 +35,15 @@ LinearSolverSettings readLinearSolverSettings(const Dictionary& dict)
     if (maxIter < 1) throw dict.error("maxIter", "must be at least 1");
     if (maxIter > INT_MAX) throw dict.error("maxIter", "must be at most " + std::to_string(INT_MAX));
     settings.maxIter = static_cast<int>(maxIter);
+
+    const long long reuse = dict.getIntOr("reusePreconditioner", settings.reusePreconditioner);
+    if (reuse < 0) throw dict.error("reusePreconditioner", "must be at least 0 (0: rebuild at every step)");
+    if (reuse > INT_MAX) throw dict.error("reusePreconditioner", "must be at most " + std::to_string(INT_MAX));
+    if (reuse > 0 && detail::isDirectSolver(settings.solver))
+        throw dict.error("reusePreconditioner", settings.solver +
+                                                    " is a direct solver: it factorises every new matrix "
+                                                    "(remove the entry)");
+    settings.reusePreconditioner = static_cast<int>(reuse);
     return settings;
 }
 

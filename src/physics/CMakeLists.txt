@@ -12,5 +12,8 @@ add_library(spherule_physics
     flow/Viscosity.cpp
     flow/PressureProjection.cpp
     flow/FlowModule.cpp
+    flow/RigidBodies.cpp
+    surfaceTension/SurfaceProperties.cpp
+    surfaceTension/SurfaceTension.cpp
 )
 target_link_libraries(spherule_physics PUBLIC spherule_operators spherule_linearSolvers spherule_io)

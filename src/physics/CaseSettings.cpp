@@ -50,6 +50,8 @@ PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir)
     p.gravity = readSwitch(dict, "gravity");
     if (p.phaseChange.on && !p.heatTransfer.on)
         throw dict.error("phaseChange", "phase change needs heatTransfer on");
+    if (p.surfaceTension.on && !p.flow.on)
+        throw dict.error("surfaceTension", "surface tension needs flow on");
     return p;
 }
 

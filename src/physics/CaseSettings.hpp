@@ -27,7 +27,11 @@ struct PhysicsProperties {
 
 struct TimeStepFactors {
     double cfl = 0.25, force = 0.25, capillary = 0.25;
-    std::array<double, 2> capillaryViscous{0.0, 0.0};  // set when surface tension lands
+    // Galusinski & Vigneaux 2008 (c1, c2), SPEC.md section 8. c1 = 0.0099 keeps Morris's limit
+    // and c2 = 0: the 200-step search of bench/surfaceTension/capillaryStability.py fits c1 0.295,
+    // c2 0.072 (forces before the viscous step), but at c2 0.025 an R/dx = 20 drop at Oh 10 went
+    // unstable within 600 steps (SPEC.md 8): not yet a safe default.
+    std::array<double, 2> capillaryViscous{0.0099, 0.0};
     double viscous = 1.0, heat = 1.0, latentBand = 0.5, maxGrowth = 1.2;
 };
 

@@ -3,6 +3,7 @@
 #include "physics/flow/FlowModule.hpp"
 #include "physics/heatConduction/HeatConduction.hpp"
 #include "physics/phaseChange/PhaseChange.hpp"
+#include "physics/surfaceTension/SurfaceTension.hpp"
 
 namespace spherule {
 
@@ -11,12 +12,6 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
 {
     std::vector<std::unique_ptr<PhysicsModule<Dim>>> modules;
     const PhysicsProperties& p = sim.physics;
-    // Models of later versions are refused by name rather than silently ignored.
-    auto notYet = [&](const ModelSwitch& s, const char* key) {
-        if (s.on)
-            throw Error(p.where, key,
-                        "this model is not available in this version of Spherule yet (set it off)");
-    };
     if (p.phaseChange.on && !p.heatTransfer.on) throw Error(p.where, "phaseChange", "phase change needs heatTransfer on");
     if (p.heatTransfer.on) {
         auto heat = std::make_unique<HeatConduction<Dim>>(sim);
@@ -25,7 +20,11 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
         modules.push_back(std::move(heat));
     }
     if (p.flow.on) modules.push_back(std::make_unique<FlowModule<Dim>>(sim));  // gravity included
-    notYet(p.surfaceTension, "surfaceTension");
+    // After flow: surface tension adds to the U that flow owns (forces hook, SPEC.md 8).
+    if (p.surfaceTension.on) {
+        if (!p.flow.on) throw Error(p.where, "surfaceTension", "surface tension needs flow on");
+        modules.push_back(std::make_unique<SurfaceTension<Dim>>(sim));
+    }
     if (p.gravity.on && !p.flow.on) throw Error(p.where, "gravity", "gravity needs flow on");
     return modules;
 }

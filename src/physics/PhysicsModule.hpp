@@ -25,12 +25,14 @@ public:
     // Whether this module moves particles (then neighbours are rebuilt every step).
     virtual bool movesParticles() const { return false; }
 
-    // Hooks in step order.
+    // Hooks in step order. U is u^n until `forces`, which adds the explicit body forces
+    // (u* = u^n + dt (g + F_int/m)); `viscosity` then solves the Helmholtz system with u* on
+    // the right-hand side (u**, SPEC.md 6) and `projection` makes u** divergence-free.
     virtual void preStep(Simulation<Dim>& sim) {}
     virtual TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const { return {}; }
     virtual void heat(Simulation<Dim>& sim, double dt) {}
-    virtual void viscosity(Simulation<Dim>& sim, double dt) {}
     virtual void forces(Simulation<Dim>& sim, double dt) {}
+    virtual void viscosity(Simulation<Dim>& sim, double dt) {}
     virtual void projection(Simulation<Dim>& sim, double dt) {}
     virtual void solidMotion(Simulation<Dim>& sim, double dt) {}
     virtual void advect(Simulation<Dim>& sim, double dt) {}

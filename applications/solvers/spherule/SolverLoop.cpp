@@ -55,8 +55,10 @@ SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsP
     sim_->updateNeighbours();
     for (auto& m : modules_) m->initialise(*sim_);
 
+    const SphGeometry<Dim> geometry{sim_->kernel, sim_->dx, sim_->eta2, sim_->freeSurface.settings(), sim_->domain,
+                                    physics.phaseChange.on || physics.flow.on};
     functionObjects_ = createFunctionObjects<Dim>(controlDict_, caseDir / "postProcessing", startName,
-                                                  sim_->particles);
+                                                  sim_->particles, geometry);
     series_ = std::make_unique<PvdSeries>(seriesFile(caseDir));
     series_->load(time_->value());
 }
@@ -136,10 +138,13 @@ void SolverLoop<Dim>::step()
         log_.warning("the fixed deltaT " + fmt(dt) + " exceeds the " + limit.name + " stability limit " +
                      fmt(limit.value));
 
-    // The paper's Algorithm 1 (ARCHITECTURE.md "The step").
+    // The paper's Algorithm 1 (ARCHITECTURE.md "The step") with the explicit body forces
+    // ahead of the viscous step (SPEC.md sections 5, 6): u* = u^n + dt (g + F_int/m),
+    // u** = (I - dt nu L)^-1 u*, then the projection of u**. So the implicit solve damps
+    // the capillary modes the force excites (SPEC.md 8, the capillaryViscous limit).
     for (auto& m : modules_) m->heat(s, dt);
-    for (auto& m : modules_) m->viscosity(s, dt);
     for (auto& m : modules_) m->forces(s, dt);
+    for (auto& m : modules_) m->viscosity(s, dt);
     for (auto& m : modules_) m->projection(s, dt);
     for (auto& m : modules_) m->solidMotion(s, dt);
     for (auto& m : modules_) m->advect(s, dt);
@@ -214,7 +219,8 @@ void SolverLoop<Dim>::printSummary(double wall) const
     std::ostringstream o;
     o << "\nEnd: " << time_->stopReason() << " at time " << time_->timeName() << "\n";
     o << "  steps                " << steps_ << '\n';
-    o << "  wall time            " << fmt(wall, 4) << " s\n";
+    o << "  wall time            " << fmt(wall, 4) << " s"
+      << (Stopwatch::measuresCpuTime() ? " (process CPU time: SPHERULE_CLOCK=cpu)" : "") << '\n';
     if (particleSteps_ > 0)
         o << "  per particle-step    " << fmt(1e9 * wall / static_cast<double>(particleSteps_), 4) << " ns ("
           << fmt(static_cast<double>(particleSteps_) / std::max(wall, 1e-12), 4) << " particle-steps/s)\n";

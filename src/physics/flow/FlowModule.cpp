@@ -51,12 +51,20 @@ void FlowModule<Dim>::updateProperties(const Simulation<Dim>& sim)
     const std::size_t n = phase.size();
     mu_.resize(n);
     fixed_.resize(n);
+    rigid_.resize(n);
     anyFixed_ = false;
+    anyRigid_ = false;
+    // SPEC.md section 7. Rigid solids take liquid.mu in the viscous system: the pairs between
+    // liquid and body then carry the liquid's viscosity, as SPH no-slip walls do (Morris et
+    // al. 1997). The rigid projection after the PPE removes whatever deformation the body
+    // took; solid.mu plays no part.
     for (std::size_t a = 0; a < n; ++a) {
         const bool solid = phase[a] == solidPhase;
-        mu_[a] = solid ? settings_.muSolid : settings_.muLiquid;
         fixed_[a] = solid && settings_.solidMotion == SolidMotion::fixed;
+        rigid_[a] = solid && settings_.solidMotion == SolidMotion::rigid;
+        mu_[a] = solid && !rigid_[a] ? settings_.muSolid : settings_.muLiquid;
         anyFixed_ = anyFixed_ || fixed_[a];
+        anyRigid_ = anyRigid_ || rigid_[a];
     }
 }
 
@@ -66,19 +74,15 @@ void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
     const auto& phase = sim.particles[sim.fields.phase];
     const auto& U = sim.particles[velocity_];
     const auto& p = sim.particles[pressureField_];
-    bool anySolid = false;
-    for (std::size_t a = 0; a < phase.size(); ++a) {
-        anySolid = anySolid || phase[a] == solidPhase;
+    for (std::size_t a = 0; a < phase.size(); ++a)
         if (!U[a].allFinite() || !std::isfinite(p[a]))
             throw Error("flow: initial U or p of particle " + std::to_string(sim.particles.ids()[a]) + " is not finite");
-    }
-    if (anySolid && settings_.solidMotion != SolidMotion::fixed) {
-        const SourceLocation where = settings_.physicsWhere;
-        throw Error(where, "flow.solidMotion",
-                    "solid particles with solidMotion " + solidMotionName(settings_.solidMotion) +
-                        " are not available in this version of Spherule yet (use solidMotion fixed, or liquid "
-                        "particles only)");
-    }
+    // SPEC.md section 7: a viscous solid should be >= 1e3 times as viscous as the liquid
+    // (mu_solid <= mu_liquid is an input error, thrown by readFlowSettings).
+    if (settings_.solidMotion == SolidMotion::viscous && settings_.muSolid < 1e3 * settings_.muLiquid)
+        sim.log.warning("constant/transportProperties: solid.mu: solidMotion viscous with solid.mu " +
+                        fmt(settings_.muSolid) + " Pa s, only " + fmt(settings_.muSolid / settings_.muLiquid, 3) +
+                        " times liquid.mu: the solid will deform (SPEC.md section 7 recommends >= 1e3)");
     updateProperties(sim);
     viscous_.update(sim, mu_, fixed_);
     maxAcceleration_ = gravityMagnitude_;
@@ -105,6 +109,8 @@ template <int Dim>
 void FlowModule<Dim>::preStep(Simulation<Dim>& sim)
 {
     Stopwatch watch;
+    // u^n, before `forces` changes U: the force limit and the trapezoidal advection use it.
+    oldVelocity_ = sim.particles[velocity_];
     // The neighbour list was rebuilt (particles moved): refresh the viscous pair terms.
     updateProperties(sim);
     viscous_.update(sim, mu_, fixed_);
@@ -138,9 +144,8 @@ template <int Dim>
 void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
 {
     auto& U = sim.particles[velocity_];
-    oldVelocity_ = U;
     try {
-        viscous_.step(sim, U, dt);
+        viscous_.step(sim, U, dt);  // u** from u*: the forces are on the right-hand side (SPEC.md 6)
     } catch (const Error& e) {
         throw Error("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
     }
@@ -155,7 +160,7 @@ void FlowModule<Dim>::forces(Simulation<Dim>& sim, double dt)
     for (int d = 0; d < Dim; ++d) g[d] = settings_.g[d];
     auto& U = sim.particles[velocity_];
     for (std::size_t a = 0; a < U.size(); ++a)
-        if (!fixed_[a]) U[a] += dt * g;  // u** = u* + dt g (SPEC.md section 5, step 2)
+        if (!fixed_[a]) U[a] += dt * g;  // u* = u^n + dt g (SPEC.md section 5, step 1)
     forceSeconds_ += watch.seconds();
 }
 
@@ -175,13 +180,29 @@ void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
 {
     auto& U = sim.particles[velocity_];
     auto& p = sim.particles[pressureField_];
+    // Rigid bodies enter the PPE as a liquid in their motion would: with the velocity lag of
+    // RigidBodies::advect (the centripetal acceleration that r += dt u leaves to the
+    // projection). Without it the core's PPE source is zero and its pressure flat (measured
+    // -0.02 against the exact -0.5 at the centre of a spinning grain). Not in the viscous
+    // step: there the rigid motion is an exact null mode, and the lag would put the solver
+    // tolerance (1e-8) into the body's momenta. A particle melted since keeps it, as a liquid
+    // would; solidMotion() removes it from the bodies again.
+    if (rigidLag_.size() == U.size())
+        for (std::size_t a = 0; a < U.size(); ++a) U[a] += rigidLag_[a];
     try {
         pressure_.project(sim, U, p, dt, fixed_);
     } catch (const Error& e) {
         throw Error("flow: the pressure solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
     }
     checkFinite(sim, dt);
-    // Next step's CFL and force limits: |u^{n+1}| and |u^{n+1} - u^n| / dt.
+    updateMotionLimits(U, dt);
+    ++steps_;
+}
+
+// Next step's CFL and force limits: |u^{n+1}| and |u^{n+1} - u^n| / dt.
+template <int Dim>
+void FlowModule<Dim>::updateMotionLimits(const std::vector<Vec<Dim>>& U, double dt)
+{
     double speed = 0, acceleration = 0;
     for (std::size_t a = 0; a < U.size(); ++a) {
         speed = std::max(speed, U[a].norm());
@@ -189,7 +210,22 @@ void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
     }
     maxSpeed_ = speed;
     maxAcceleration_ = std::max(acceleration, gravityMagnitude_);
-    ++steps_;
+}
+
+// SPEC.md section 7, rigid: the solid bodies are relabelled every step (the phase may have
+// changed) and take the rigid motion with their particles' projected momenta.
+template <int Dim>
+void FlowModule<Dim>::solidMotion(Simulation<Dim>& sim, double dt)
+{
+    if (!anyRigid_) return;
+    Stopwatch watch;
+    auto& U = sim.particles[velocity_];
+    if (rigidLag_.size() == U.size())  // the lag is no motion of the body (see projection())
+        for (std::size_t a = 0; a < U.size(); ++a)
+            if (rigid_[a]) U[a] -= rigidLag_[a];
+    bodies_.project(sim, rigid_, U);
+    updateMotionLimits(U, dt);
+    rigidSeconds_ += watch.seconds();
 }
 
 template <int Dim>
@@ -200,7 +236,7 @@ void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
     const auto& U = sim.particles[velocity_];
     if (settings_.shifting) computeShift(sim, dt);
     for (std::size_t a = 0; a < x.size(); ++a) {
-        if (fixed_[a]) continue;
+        if (fixed_[a] || rigid_[a]) continue;
         if (settings_.shifting) x[a] += shift_[a];
         // SPEC.md section 5, step 5. The trapezoidal rule moves with a velocity the projection
         // never made divergence-free, which grows a rigid rotation's angular momentum by
@@ -211,6 +247,13 @@ void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
             x[a] += 0.5 * dt * (oldVelocity_[a] + U[a]);
         sim.domain.wrap(x[a]);
     }
+    // Rigid bodies: rotation about the centroid by omega dt, so that they stay rigid to
+    // round-off (RigidBodies); U becomes their rigid motion at the new positions.
+    if (anyRigid_)
+        bodies_.advect(sim, x, sim.particles[velocity_],
+                       settings_.advection == Advection::trapezoidal ? &oldVelocity_ : nullptr, dt, rigidLag_);
+    else
+        rigidLag_.clear();
     advectSeconds_ += watch.seconds();
 }
 
@@ -264,6 +307,7 @@ std::string FlowModule<Dim>::progress() const
     if (viscous_.solvedThisStep())
         o << "  U: " << viscous_.lastReport().iterations << " it, res " << viscous_.lastReport().residual;
     o << "  |u|max " << maxSpeed_;
+    if (anyRigid_) o << "  bodies " << bodies_.count();
     return o.str();
 }
 
@@ -280,7 +324,8 @@ std::string FlowModule<Dim>::timingSummary() const
       << fmt(pressure_.computeSeconds(), 4) << " s, p solve " << fmt(pressure_.solveSeconds(), 4) << " s ("
       << pressure_.solves() << " solves, " << each(pressure_.iterations(), pressure_.solves())
       << " iterations each, " << pressure_.method() << "), gradient " << fmt(pressure_.correctSeconds(), 4)
-      << " s, forces " << fmt(forceSeconds_, 4) << " s, advection " << fmt(advectSeconds_, 4) << " s\n";
+      << " s, forces " << fmt(forceSeconds_, 4) << " s, rigid bodies " << fmt(rigidSeconds_, 4)
+      << " s, advection " << fmt(advectSeconds_, 4) << " s\n";
     return o.str();
 }
 
@@ -294,7 +339,12 @@ void FlowModule<Dim>::describe(Log& log) const
       << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
       << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
       << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; }\n";
-    o << "    solid              mu " << fmt(s.muSolid) << " Pa s\n";
+    o << "    solid              mu " << fmt(s.muSolid) << " Pa s";
+    if (s.solidMotion == SolidMotion::rigid)
+        o << "; rigid bodies (solid-solid neighbour components) with their particles' linear and angular "
+             "momentum, moved by the exact rigid update; in the viscous system they take liquid.mu (solid.mu plays no "
+             "part)";
+    o << '\n';
     o << "    liquid             mu " << fmt(s.muLiquid) << " Pa s\n";
     o << "    viscosityMean      " << viscosityMeanName(s.viscosityMean) << '\n';
     if (s.gravity) o << "    g                  (" << s.g[0] << ' ' << s.g[1] << ' ' << s.g[2] << ") m/s^2\n";

@@ -1,12 +1,16 @@
 #pragma once
 // Incompressible free-surface flow: owns U and p and runs the projection step of SPEC.md
 // section 5 (the paper's Algorithm 1 with erratum 2 fixed):
-//   viscosity:  u*  from the viscous step (Viscosity: implicit paper eq. 17 or explicit eq. 8)
-//   forces:     u** = u* + dt g (gravity on)
+//   forces:     u* = u^n + dt g (gravity on; surface tension adds dt F_int/m in the same hook)
+//   viscosity:  u** from the viscous step on u* (Viscosity: implicit paper eq. 17 with u* on
+//               the right-hand side, or explicit eq. 8): the implicit solve sees the forces
 //   projection: PPE with the kernel-deficiency free-surface term (or exactly div grad, optionally
 //               kernel-gradient corrected); u^{n+1} = u** - dt grad p/rho
-//   solidMotion: fixed solids stay at rest (rigid and viscous are not available yet)
-//   advect:     r^{n+1} = r^n + dt u^{n+1} (or trapezoidal), wrapped on periodic axes;
+//   solidMotion: rigid: each solid body gets the rigid motion with its particles' momenta
+//               (RigidBodies, SPEC.md section 7); fixed: solids stay at rest; viscous: solids
+//               are a liquid of viscosity mu_solid (nothing to do here)
+//   advect:     r^{n+1} = r^n + dt u^{n+1} (or trapezoidal), wrapped on periodic axes; rigid
+//               bodies by the exact rigid update (rotation about the centroid);
 //               with `shifting on` plus the Fickian shift of Lind et al. 2012 (SPEC.md section 5)
 // Time step (SPEC.md section 9): C_cfl h/|u|max, C_f sqrt(h/|a|max) and, with explicit
 // viscosity, the Gershgorin limit. A non-finite U or p, a failed solve or a collapsing dt
@@ -18,6 +22,7 @@
 #include "physics/PhysicsModule.hpp"
 #include "physics/flow/FlowSettings.hpp"
 #include "physics/flow/PressureProjection.hpp"
+#include "physics/flow/RigidBodies.hpp"
 #include "physics/flow/Viscosity.hpp"
 
 namespace spherule {
@@ -40,6 +45,7 @@ public:
     void viscosity(Simulation<Dim>& sim, double dt) override;
     void forces(Simulation<Dim>& sim, double dt) override;
     void projection(Simulation<Dim>& sim, double dt) override;
+    void solidMotion(Simulation<Dim>& sim, double dt) override;
     void advect(Simulation<Dim>& sim, double dt) override;
 
     std::string progress() const override;
@@ -50,6 +56,7 @@ public:
     double cflDeltaT() const { return cflDeltaT_; }
     double forceDeltaT() const { return forceDeltaT_; }
     double viscousDeltaT() const { return viscousDeltaT_; }
+    const RigidBodies<Dim>& rigidBodies() const { return bodies_; }
 
 private:
     void updateProperties(const Simulation<Dim>& sim);
@@ -57,6 +64,7 @@ private:
     std::string diagnosis(double dt) const;
     void checkFinite(const Simulation<Dim>& sim, double dt) const;
     void computeShift(const Simulation<Dim>& sim, double dt);
+    void updateMotionLimits(const std::vector<Vec<Dim>>& U, double dt);
 
     FlowSettings settings_;
     TimeStepFactors factors_;
@@ -66,18 +74,22 @@ private:
 
     VectorField velocity_;
     ScalarField pressureField_;
-    std::vector<Vec<Dim>> oldVelocity_;  // u^n, for the trapezoidal advection
+    std::vector<Vec<Dim>> oldVelocity_;  // u^n (preStep): force limit, trapezoidal advection
     std::vector<Vec<Dim>> shift_;        // particle shifting displacement of this step
     std::vector<double> mu_;
     std::vector<char> fixed_;
     bool anyFixed_ = false;
+    std::vector<char> rigid_;  // solid particles with solidMotion rigid
+    bool anyRigid_ = false;
+    RigidBodies<Dim> bodies_;
+    std::vector<Vec<Dim>> rigidLag_;  // RigidBodies::advect's lag, added for viscosity and PPE
 
     double maxSpeed_ = 0, maxAcceleration_ = 0;
     double cflDeltaT_ = 0, forceDeltaT_ = 0, viscousDeltaT_ = 0;
     TimeStepLimit limit_;
     double gravityMagnitude_ = 0;
     long long steps_ = 0;
-    double propertySeconds_ = 0, forceSeconds_ = 0, advectSeconds_ = 0;
+    double propertySeconds_ = 0, forceSeconds_ = 0, advectSeconds_ = 0, rigidSeconds_ = 0;
 };
 
 extern template class FlowModule<2>;

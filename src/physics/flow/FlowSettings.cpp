@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "io/Dictionary.hpp"
 
@@ -62,6 +63,14 @@ void readViscosities(const std::filesystem::path& caseDir, FlowSettings& s)
         if (!sub.found("mu")) throw sub.error("mu", "missing required entry (dynamic viscosity, Pa s) with flow on");
         *value = sub.getScalar("mu", dim::dynamicViscosity);
         if (!(*value >= 0)) throw sub.error("mu", "viscosity must not be negative");
+    }
+    // SPEC.md section 7: a viscous solid is a liquid that is more viscous than the liquid
+    // (>= 1e3 times is recommended: FlowModule warns below that).
+    if (s.solidMotion == SolidMotion::viscous && !(s.muSolid > s.muLiquid)) {
+        std::ostringstream o;
+        o << "solidMotion viscous needs solid.mu above liquid.mu (" << s.muSolid << " <= " << s.muLiquid
+          << " Pa s; at least 1e3 times liquid.mu is recommended)";
+        throw dict.subDict("solid").error("mu", o.str());
     }
     s.viscosityMean = dict.getChoiceOr("viscosityMean", {"harmonic", "arithmetic"}, "harmonic") == "harmonic"
                           ? ViscosityMean::harmonic

@@ -6,8 +6,11 @@
 
 namespace spherule {
 
-void PairMatrix::build(const std::vector<std::int64_t>& offset, const std::vector<int>& neighbour, int blockSize)
+bool PairMatrix::build(const std::vector<std::int64_t>& offset, const std::vector<int>& neighbour, int blockSize)
 {
+    if (blockSize == blockSize_ && offset == builtOffset_ && neighbour == builtNeighbour_ &&
+        matrix_.nonZeros() > 0)
+        return false;
     const std::size_t n = offset.empty() ? 0 : offset.size() - 1;
     const std::int64_t B = blockSize;
     const std::int64_t pairs = static_cast<std::int64_t>(neighbour.size());
@@ -58,6 +61,9 @@ void PairMatrix::build(const std::vector<std::int64_t>& offset, const std::vecto
         for (std::int64_t i = 0; i < B; ++i) outer[a * B + i] = static_cast<int>(start + i * length);
     }
     outer[n * static_cast<std::size_t>(B)] = static_cast<int>(nnz);
+    builtOffset_ = offset;
+    builtNeighbour_ = neighbour;
+    return true;
 }
 
 }  // namespace spherule

@@ -14,8 +14,10 @@ namespace spherule {
 class PairMatrix {
 public:
     // Unknown (a, i) is a * blockSize + i, i < blockSize. Rows of the neighbour list must be
-    // sorted by neighbour index (NeighbourList guarantees it).
-    void build(const std::vector<std::int64_t>& offset, const std::vector<int>& neighbour, int blockSize);
+    // sorted by neighbour index (NeighbourList guarantees it). Returns whether the pattern
+    // differs from the previous build's; an unchanged one is kept as it is (only the values
+    // are then to be written), and the solvers may keep their symbolic analysis.
+    bool build(const std::vector<std::int64_t>& offset, const std::vector<int>& neighbour, int blockSize);
 
     SparseMatrix& matrix() { return matrix_; }
     const SparseMatrix& matrix() const { return matrix_; }
@@ -40,6 +42,8 @@ private:
     std::vector<int> owner_;                  // per pair: its row particle a
     std::vector<std::int64_t> diagonalBase_;  // per particle
     std::vector<std::int64_t> columnLength_;  // per particle: (neighbours + 1) * blockSize
+    std::vector<std::int64_t> builtOffset_;   // the neighbour structure of the last build
+    std::vector<int> builtNeighbour_;
 };
 
 }  // namespace spherule

@@ -66,7 +66,10 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     closed_ = !(surfaceSum > 0);
     const std::size_t pinned = closed_ ? referenceParticle(sim) : n;
 
-    matrix_.build(nl.offset, nl.neighbour, 1);
+    // The pinned particle only zeroes values; the exact projection's pattern depends on it.
+    const bool patternChanged = matrix_.build(nl.offset, nl.neighbour, 1) ||
+                                (settings_.projection == ProjectionScheme::exact && pinned != lastPinned_);
+    lastPinned_ = pinned;
     double* values = matrix_.values();
     rhs_.resize(static_cast<Eigen::Index>(n));
     x_.resize(static_cast<Eigen::Index>(n));
@@ -95,7 +98,7 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     assemblySeconds_ += watch.seconds();
 
     watch.restart();
-    solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_ : matrix_.matrix(), true);
+    solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_ : matrix_.matrix(), patternChanged);
     computeSeconds_ += watch.seconds();
     watch.restart();
     report_ = solver_->solve(rhs_, x_);

@@ -77,6 +77,7 @@ private:
     Eigen::VectorXd scaledVelocity_;                   // M^(1/2) u** / dt  // L_a = M_a^-1 (gradientCorrection on)
     SolveReport report_;
     bool closed_ = false;
+    std::size_t lastPinned_ = 0;
     double maxDivergence_ = 0;
     double assemblySeconds_ = 0, computeSeconds_ = 0, solveSeconds_ = 0, correctSeconds_ = 0;
     long long solves_ = 0, iterations_ = 0;

@@ -114,7 +114,7 @@ void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
     const std::size_t n = U.size();
     const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
     const int B = laplacian ? 1 : Dim;
-    matrix_.build(nl.offset, nl.neighbour, B);
+    const bool patternChanged = matrix_.build(nl.offset, nl.neighbour, B);
     double* values = matrix_.values();
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
@@ -146,7 +146,7 @@ void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
     assemblySeconds_ += watch.seconds();
 
     watch.restart();
-    solver_->compute(matrix_.matrix(), true);  // the neighbours (pattern) change every step
+    solver_->compute(matrix_.matrix(), patternChanged);
     const auto size = static_cast<Eigen::Index>(n) * B;
     rhs_.resize(size);
     x_.resize(size);

@@ -49,6 +49,18 @@ TEST(LinearSolverSettings, EveryEntry)
     EXPECT_EQ(read("p { }\nU { solver UMFPACK; }\n", "U").solver, "UMFPACK");
 }
 
+TEST(LinearSolverSettings, ReusePreconditioner)
+{
+    EXPECT_EQ(read("p { }").reusePreconditioner, 0);
+    EXPECT_EQ(read("p { preconditioner amg; reusePreconditioner 10; }").reusePreconditioner, 10);
+    const std::string negative = errorOf("p\n{\n    reusePreconditioner -1;\n}\n");
+    EXPECT_EQ(negative.rfind("system/sphSolution:3:", 0), 0u) << negative;
+    EXPECT_NE(negative.find("p.reusePreconditioner: must be at least 0"), std::string::npos) << negative;
+    const std::string direct = errorOf("p\n{\n    solver CHOLMOD;\n    reusePreconditioner 3;\n}\n");
+    EXPECT_EQ(direct.rfind("system/sphSolution:4:", 0), 0u) << direct;
+    EXPECT_NE(direct.find("CHOLMOD is a direct solver"), std::string::npos) << direct;
+}
+
 TEST(LinearSolverSettings, PreconditionerDefaultsToTheSolversOwn)
 {
     EXPECT_EQ(read("p { solver BiCGSTAB; }").preconditioner, "ILUT");

@@ -25,7 +25,7 @@ struct Method {
 };
 
 const std::vector<Method> symmetricMethods{
-    {"CG", "jacobi"},     {"CG", "incompleteCholesky"}, {"CG", "none"},
+    {"CG", "jacobi"},     {"CG", "incompleteCholesky"}, {"CG", "amg"},  {"CG", "none"},
     {"BiCGSTAB", "ILUT"}, {"BiCGSTAB", "jacobi"},       {"BiCGSTAB", "none"},
     {"CHOLMOD", "none"},  {"UMFPACK", "none"}};
 const std::vector<Method> nonSymmetricMethods{
@@ -132,6 +132,79 @@ TEST(LinearSolver, PreconditionersCutIterations)
     EXPECT_LT(incompleteCholesky, none / 2);
     EXPECT_LT(iterations({"BiCGSTAB", "ILUT"}), iterations({"BiCGSTAB", "none"}) / 2);
 }
+
+// Multigrid's point: on the pressure system (SPH-like radius-3 pair weights, free-surface
+// Dirichlet rows, no shift) the condition number grows like N in 2D, so CG+IC's iterations
+// tend to double when N grows 4x (sqrt(cond) with IC's constant factor); one BoomerAMG V-cycle
+// per iteration keeps the count flat. Measured at tolerance 1e-8, N = 1e4 -> 4e4: CG+amg 5 -> 5,
+// CG+IC 30 -> 48 (pre-asymptotic: 73 at 1e5, bench/linearSolvers).
+TEST(LinearSolver, AmgIterationsStayFlatAsNGrows)
+{
+    auto solveWith = [](const Method& method, int cells) {
+        LatticeSystemOptions options;
+        options.cellsPerSide = cells;
+        options.radius = 3;
+        const SparseMatrix A = latticeLaplacian(options);
+        const Eigen::VectorXd exact = manufacturedSolution(A.rows());
+        const Eigen::VectorXd b = A * exact;
+        const double tolerance = 1e-8;
+        auto solver = LinearSolver::create("p", settingsFor(method, tolerance));
+        solver->compute(A, true);
+        Eigen::VectorXd x;
+        const SolveReport report = solver->solve(b, x);
+        EXPECT_LE(trueRelativeResidual(A, b, x), tolerance) << method.name() << " N " << A.rows();
+        return report.iterations;
+    };
+    const Method amg{"CG", "amg"}, ic{"CG", "incompleteCholesky"};
+    const int amgSmall = solveWith(amg, 100), amgLarge = solveWith(amg, 200);  // N = 1e4, 4e4
+    const int icSmall = solveWith(ic, 100), icLarge = solveWith(ic, 200);
+    EXPECT_LT(double(amgLarge) / amgSmall, 1.5) << "CG+amg: " << amgSmall << " -> " << amgLarge;
+    EXPECT_GT(double(icLarge) / icSmall, 1.3) << "CG+IC: " << icSmall << " -> " << icLarge;
+    EXPECT_LT(amgLarge, icLarge);
+}
+
+// reusePreconditioner: a later matrix of another pattern (a wider stencil, as after particles
+// moved) and other values is solved to tolerance on that matrix with the kept preconditioner
+// - a solve against the old matrix would leave a residual of order 1 on the new one.
+class ReusedPreconditioner : public ::testing::TestWithParam<Method> {};
+
+TEST_P(ReusedPreconditioner, MeetsToleranceOnTheNewMatrix)
+{
+    LatticeSystemOptions options;
+    options.cellsPerSide = 50;
+    options.radius = 2;
+    options.shift = 0.05;
+    const SparseMatrix first = latticeLaplacian(options);
+    options.radius = 2.3;
+    options.shift = 0.08;
+    const SparseMatrix second = latticeLaplacian(options);
+    ASSERT_NE(second.nonZeros(), first.nonZeros());
+    const Eigen::VectorXd exact = manufacturedSolution(first.rows());
+
+    LinearSolverSettings settings = settingsFor(GetParam(), 1e-10);
+    settings.reusePreconditioner = 2;
+    auto solver = LinearSolver::create("p", settings);
+    Eigen::VectorXd x;
+    solver->compute(first, true);
+    const int fresh = solver->solve(first * exact, x).iterations;
+    for (int step = 0; step < 3; ++step) {  // two computes keep it, the third rebuilds
+        const SparseMatrix& A = step % 2 == 0 ? second : first;
+        const Eigen::VectorXd b = A * exact;
+        solver->compute(A, true);
+        x.setZero(A.rows());
+        const SolveReport report = solver->solve(b, x);
+        EXPECT_TRUE(report.converged);
+        EXPECT_LE(trueRelativeResidual(A, b, x), 1e-10) << "step " << step;
+        EXPECT_LE((x - exact).norm() / exact.norm(), 1e-7) << "step " << step;
+        EXPECT_GT(report.iterations, 0);
+        EXPECT_LT(report.iterations, 3 * fresh + 10) << "step " << step << ", fresh " << fresh;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ReusedPreconditioner,
+                         ::testing::Values(Method{"CG", "jacobi"}, Method{"CG", "incompleteCholesky"},
+                                           Method{"CG", "amg"}, Method{"BiCGSTAB", "ILUT"}),
+                         [](const auto& nameInfo) { return nameInfo.param.name(); });
 
 class NonSymmetric : public ::testing::TestWithParam<Method> {};
 
@@ -333,7 +406,7 @@ TEST_P(IterativeMethod, NonConvergenceThrowsWithDiagnosis)
 
 INSTANTIATE_TEST_SUITE_P(Methods, IterativeMethod,
                          ::testing::Values(Method{"CG", "jacobi"}, Method{"CG", "incompleteCholesky"},
-                                           Method{"CG", "none"}, Method{"BiCGSTAB", "ILUT"},
+                                           Method{"CG", "amg"}, Method{"CG", "none"}, Method{"BiCGSTAB", "ILUT"},
                                            Method{"BiCGSTAB", "jacobi"}, Method{"BiCGSTAB", "none"}),
                          [](const auto& nameInfo) { return nameInfo.param.name(); });
 

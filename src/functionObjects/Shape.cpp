@@ -1,0 +1,191 @@
+#include "functionObjects/Shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Eigenvalues>
+
+namespace spherule {
+
+template <int Dim>
+ShapeMeasure<Dim>::ShapeMeasure(const SphGeometry<Dim>& geometry)
+    : kernel_(geometry.kernel),
+      eta2_(geometry.eta2),
+      domain_(geometry.domain),
+      freeSurface_(geometry.kernel, geometry.dx, geometry.eta2, geometry.freeSurface)
+{
+}
+
+template <int Dim>
+const std::vector<BodyShape<Dim>>& ShapeMeasure<Dim>::measure(const std::vector<Vec<Dim>>& x,
+                                                             const std::vector<double>& volume,
+                                                             const std::vector<char>& selected, bool perBody)
+{
+    const std::size_t n = x.size();
+    neighbours_.build(x, kernel_, domain_, eta2_);
+    freeSurface_.update(neighbours_, volume);
+    const auto& nl = neighbours_;
+    const auto& gate = freeSurface_.gate();
+
+    // Gated surface delta 2|sum_b V_b grad_a W_ab| (SPEC.md section 4): the particles see the
+    // inner half of the smoothed surface, hence the factor 2.
+    delta_.assign(n, 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        if (gate[a] == 0) continue;
+        Vec<Dim> g = Vec<Dim>::Zero();
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) g += volume[nl.neighbour[p]] * nl.gradW[p];
+        delta_[a] = 2.0 * g.norm();
+    }
+
+    // Connected components of the selected particles through selected neighbour pairs; the
+    // search also unwraps positions across periodic axes (x_b = x_a - r_ab).
+    body_.assign(n, -1);
+    unwrapped_.resize(n);
+    int bodies = 0;
+    for (std::size_t seed = 0; seed < n; ++seed) {
+        if (!selected[seed] || body_[seed] >= 0) continue;
+        body_[seed] = bodies;
+        unwrapped_[seed] = x[seed];
+        queue_.assign(1, static_cast<int>(seed));
+        for (std::size_t head = 0; head < queue_.size(); ++head) {
+            const int a = queue_[head];
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+                const int b = nl.neighbour[p];
+                if (!selected[b] || body_[b] >= 0) continue;
+                body_[b] = bodies;
+                unwrapped_[b] = domain_.anyPeriodic() ? Vec<Dim>(unwrapped_[a] - nl.rab[p]) : x[b];
+                queue_.push_back(b);
+            }
+        }
+        ++bodies;
+    }
+    const int entries = perBody ? bodies : std::min(bodies, 1);
+    auto entryOf = [&](std::size_t a) { return perBody ? body_[a] : 0; };
+
+    using Mat = Eigen::Matrix<double, Dim, Dim>;
+    std::vector<Mat> moment(entries, Mat::Zero());
+    shapes_.assign(entries, BodyShape<Dim>{});
+    for (std::size_t a = 0; a < n; ++a) {
+        if (body_[a] < 0) continue;
+        auto& s = shapes_[entryOf(a)];
+        ++s.particles;
+        s.volume += volume[a];
+        s.centroid += volume[a] * unwrapped_[a];
+        s.surfaceArea += volume[a] * delta_[a];
+    }
+    for (auto& s : shapes_) s.centroid /= s.volume;
+    for (std::size_t a = 0; a < n; ++a) {
+        if (body_[a] < 0) continue;
+        const int e = entryOf(a);
+        const Vec<Dim> d = unwrapped_[a] - shapes_[e].centroid;
+        // The particle as the cube of its volume: its own second moment side^2/12 per axis.
+        const double cell = std::pow(volume[a], 2.0 / Dim) / 12.0;
+        moment[e] += volume[a] * (d * d.transpose() + cell * Mat::Identity());
+    }
+    const double pi = std::numbers::pi;
+    for (int e = 0; e < entries; ++e) {
+        auto& s = shapes_[e];
+        const Eigen::SelfAdjointEigenSolver<Mat> eigen(moment[e] / s.volume, Eigen::EigenvaluesOnly);
+        const Vec<Dim> lambda = eigen.eigenvalues().cwiseMax(0.0);  // ascending
+        for (int i = 0; i < Dim; ++i) {
+            s.gyrationRadii[i] = std::sqrt(lambda[Dim - 1 - i]);
+            s.semiAxes[i] = std::sqrt(Dim + 2.0) * s.gyrationRadii[i];
+        }
+        s.aspectRatio = s.gyrationRadii[Dim - 1] > 0 ? s.gyrationRadii[0] / s.gyrationRadii[Dim - 1] : 0;
+        if (s.surfaceArea > 0)
+            s.sphericity = Dim == 2 ? 4 * pi * s.volume / (s.surfaceArea * s.surfaceArea)
+                                    : std::cbrt(pi) * std::pow(6 * s.volume, 2.0 / 3.0) / s.surfaceArea;
+    }
+    std::stable_sort(shapes_.begin(), shapes_.end(),
+                     [](const BodyShape<Dim>& l, const BodyShape<Dim>& r) { return l.volume > r.volume; });
+    return shapes_;
+}
+
+namespace {
+template <int Dim>
+std::optional<IntField> phaseOf(const Dictionary& dict, const std::string& selection, const ParticleSet<Dim>& particles,
+                                const SphGeometry<Dim>& geometry)
+{
+    if (selection == "all") return std::nullopt;
+    const auto phase = particles.findInt("phase");
+    if (!phase || !geometry.phaseActive)
+        throw dict.error("select", "select " + selection +
+                                       " needs the phase field (phase change or flow on); use select all");
+    return phase;
+}
+}  // namespace
+
+template <int Dim>
+std::vector<std::string> Shape<Dim>::columns()
+{
+    const char* axes[] = {"x", "y", "z"};
+    std::vector<std::string> c{"body", "particles", "volume"};
+    for (int d = 0; d < Dim; ++d) c.push_back(std::string("centroid_") + axes[d]);
+    for (int d = 0; d < Dim; ++d) c.push_back("gyrationRadius_" + std::to_string(d + 1));
+    for (int d = 0; d < Dim; ++d) c.push_back("semiAxis_" + std::to_string(d + 1));
+    for (const char* name : {"aspectRatio", "surfaceArea", "sphericity"}) c.push_back(name);
+    return c;
+}
+
+template <int Dim>
+Shape<Dim>::Shape(std::string name, const Dictionary& dict, const std::filesystem::path& file,
+                  const ParticleSet<Dim>& particles, const SphGeometry<Dim>& geometry)
+    : FunctionObject<Dim>(std::move(name), dict),
+      mass_(*particles.findScalar("m")),
+      density_(*particles.findScalar("rho")),
+      measure_(geometry),
+      out_(file, columns())
+{
+    dict.checkKeywords({"type", "writeControl", "writeInterval", "select", "perBody"});
+    const std::string selection =
+        dict.getChoiceOr("select", {"all", "liquid", "solid"}, geometry.phaseActive ? "liquid" : "all");
+    selection_ = selection == "all" ? Selection::all : selection == "liquid" ? Selection::liquid : Selection::solid;
+    phase_ = phaseOf(dict, selection, particles, geometry);
+    perBody_ = dict.getSwitchOr("perBody", true);
+    row_.resize(out_.columns().size());
+}
+
+template <int Dim>
+void Shape<Dim>::write(const FunctionObjectContext<Dim>& context)
+{
+    const auto& p = context.particles;
+    const auto& m = p[mass_];
+    const auto& rho = p[density_];
+    const std::size_t n = p.size();
+    volume_.resize(n);
+    selected_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+        volume_[a] = m[a] / rho[a];
+        selected_[a] = selection_ == Selection::all ||
+                       (p[*phase_][a] == 1) == (selection_ == Selection::liquid);  // 0 solid, 1 liquid
+    }
+    const auto& shapes = measure_.measure(p.positions(), volume_, selected_, perBody_);
+    if (shapes.empty()) {  // nothing selected: one row of zeros keeps the time in the table
+        std::fill(row_.begin(), row_.end(), 0.0);
+        out_.write(context.time, row_);
+        return;
+    }
+    for (std::size_t b = 0; b < shapes.size(); ++b) {
+        const auto& s = shapes[b];
+        std::size_t c = 0;
+        row_[c++] = static_cast<double>(b);
+        row_[c++] = static_cast<double>(s.particles);
+        row_[c++] = s.volume;
+        for (int d = 0; d < Dim; ++d) row_[c++] = s.centroid[d];
+        for (int d = 0; d < Dim; ++d) row_[c++] = s.gyrationRadii[d];
+        for (int d = 0; d < Dim; ++d) row_[c++] = s.semiAxes[d];
+        row_[c++] = s.aspectRatio;
+        row_[c++] = s.surfaceArea;
+        row_[c++] = s.sphericity;
+        out_.write(context.time, row_);
+    }
+}
+
+template class ShapeMeasure<2>;
+template class ShapeMeasure<3>;
+template class Shape<2>;
+template class Shape<3>;
+
+}  // namespace spherule

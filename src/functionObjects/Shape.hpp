@@ -1,0 +1,95 @@
+#pragma once
+// shape: the rounding monitor (CASES.md "Function objects"). Per connected body of the
+// selected particles, or for all of them: particle count, volume, centroid, principal radii
+// of gyration, principal semi-axes, aspect ratio, free-surface area and sphericity.
+//   shape { type shape; select liquid; perBody on; writeControl timeStep; writeInterval 10; }
+//
+// Definitions (volume weights V_a = m_a/rho_a, each particle taken as the cube of its volume):
+//   centroid   c = sum V_a x_a / sum V_a
+//   tensor     M = sum V_a [(x_a - c)(x_a - c)^T + V_a^(2/d)/12 I] / sum V_a  (the cell's own moment,
+//              so that a lattice block is exact); eigenvalues lambda_1 >= .. >= lambda_d
+//   radii of gyration  r_i = sqrt(lambda_i)
+//   semi-axes  a_i = sqrt((d + 2) lambda_i): a uniform ellipse has <x'^2> = a^2/4, an ellipsoid a^2/5
+//   aspect ratio  a_1/a_d = sqrt(lambda_1/lambda_d)
+//   free-surface area  S = sum_a g_a V_a 2|sum_b V_b grad_a W_ab| (the gated surface delta of
+//              SPEC.md section 4, over all particles b: only the boundary against the ambient
+//              counts); the perimeter in 2D
+//   sphericity  2D circularity 4 pi A/P^2; 3D pi^(1/3) (6V)^(2/3)/S; 1 for a disc/ball; 0 when S = 0
+#include <optional>
+#include <vector>
+
+#include "functionObjects/FunctionObject.hpp"
+#include "neighbours/NeighbourList.hpp"
+#include "operators/FreeSurface.hpp"
+
+namespace spherule {
+
+template <int Dim>
+struct BodyShape {
+    std::size_t particles = 0;
+    double volume = 0;
+    Vec<Dim> centroid = Vec<Dim>::Zero();
+    Vec<Dim> gyrationRadii = Vec<Dim>::Zero();  // descending
+    Vec<Dim> semiAxes = Vec<Dim>::Zero();       // sqrt(d + 2) times the radii of gyration
+    double aspectRatio = 0;
+    double surfaceArea = 0;
+    double sphericity = 0;
+};
+
+// The geometry of particle sets, with a neighbour list of its own built at the positions it
+// is given (the solver's list is one advection step old when function objects run).
+template <int Dim>
+class ShapeMeasure {
+public:
+    explicit ShapeMeasure(const SphGeometry<Dim>& geometry);
+
+    // `selected[a]` marks the particles measured; every particle counts as a neighbour for
+    // the free surface. perBody: one entry per connected component of the selected particles
+    // (selected neighbour pairs), ordered by volume, largest first; otherwise one entry for
+    // all of them. Nothing selected: no entry.
+    const std::vector<BodyShape<Dim>>& measure(const std::vector<Vec<Dim>>& x, const std::vector<double>& volume,
+                                               const std::vector<char>& selected, bool perBody);
+
+    // Per particle, from the last measure(): the gated surface delta g_a 2|sum_b V_b grad_a W_ab|.
+    const std::vector<double>& surfaceDelta() const { return delta_; }
+    const FreeSurface<Dim>& freeSurface() const { return freeSurface_; }
+
+private:
+    Kernel<Dim> kernel_;
+    double eta2_;
+    DomainBox<Dim> domain_;
+    NeighbourList<Dim> neighbours_;
+    FreeSurface<Dim> freeSurface_;
+    std::vector<double> delta_;
+    std::vector<int> body_;         // component of each particle, -1 unselected
+    std::vector<int> queue_;
+    std::vector<Vec<Dim>> unwrapped_;  // positions made continuous across periodic axes
+    std::vector<BodyShape<Dim>> shapes_;
+};
+
+template <int Dim>
+class Shape : public FunctionObject<Dim> {
+public:
+    Shape(std::string name, const Dictionary& dict, const std::filesystem::path& file,
+          const ParticleSet<Dim>& particles, const SphGeometry<Dim>& geometry);
+
+    static std::vector<std::string> columns();
+
+private:
+    void write(const FunctionObjectContext<Dim>& context) override;
+    enum class Selection { all, liquid, solid } selection_;
+    bool perBody_;
+    ScalarField mass_, density_;
+    std::optional<IntField> phase_;
+    ShapeMeasure<Dim> measure_;
+    std::vector<double> volume_, row_;
+    std::vector<char> selected_;
+    LazyDatWriter out_;
+};
+
+extern template class ShapeMeasure<2>;
+extern template class ShapeMeasure<3>;
+extern template class Shape<2>;
+extern template class Shape<3>;
+
+}  // namespace spherule

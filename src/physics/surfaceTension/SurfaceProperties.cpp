@@ -1,0 +1,87 @@
+#include "physics/surfaceTension/SurfaceProperties.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "physics/CaseSettings.hpp"
+
+namespace spherule {
+
+namespace {
+
+std::string numberText(double v)
+{
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+double SurfaceProperties::liquidSolidRatio() const
+{
+    if (sRatio) return *sRatio;
+    const double theta = (contactAngle ? *contactAngle : 90.0) * std::numbers::pi / 180.0;
+    return 0.5 * (std::cos(theta) + 1.0);  // cos(theta) = 2 s_ls/s_ll - 1 (SPEC.md section 8)
+}
+
+SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double kernelSupport)
+{
+    const Dictionary dict = readCaseDictionary(caseDir, "constant/surfaceProperties");
+    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff"});
+    SurfaceProperties p;
+    p.where = dict.where();
+
+    if (dict.found("sigma") && dict.found("s"))
+        throw dict.error("s", "give either sigma (N/m, calibrated) or the raw pair strength s, not both");
+    if (dict.found("sigma")) {
+        p.sigma = dict.getScalar("sigma", dim::surfaceTension);
+        if (!(*p.sigma > 0)) throw dict.error("sigma", "must be positive, got " + numberText(*p.sigma));
+    } else if (dict.found("s")) {
+        p.s = dict.getScalar("s", dim::any);
+        if (!(*p.s > 0)) throw dict.error("s", "must be positive, got " + numberText(*p.s));
+    } else {
+        throw dict.error("sigma", "missing required entry: the surface tension (N/m) or the raw pair strength s "
+                                  "(surfaceTension is on)");
+    }
+
+    if (dict.found("contactAngle") && dict.found("sRatio"))
+        throw dict.error("sRatio", "give either contactAngle (degrees) or sRatio (s_ls/s_ll), not both");
+    if (dict.found("contactAngle")) {
+        p.contactAngle = dict.getScalar("contactAngle", dim::angle);
+        if (!(*p.contactAngle > 0 && *p.contactAngle < 180))
+            throw dict.error("contactAngle",
+                             "must lie strictly between 0 and 180 degrees, got " + numberText(*p.contactAngle));
+    }
+    if (dict.found("sRatio")) {
+        p.sRatio = dict.getScalar("sRatio", dim::none);
+        if (!(*p.sRatio >= 0)) throw dict.error("sRatio", "must not be negative, got " + numberText(*p.sRatio));
+    }
+    p.sSolidRatio = dict.getScalarOr("sSolidRatio", p.sSolidRatio, dim::none);
+    if (!(p.sSolidRatio >= 0))
+        throw dict.error("sSolidRatio", "must not be negative, got " + numberText(p.sSolidRatio));
+    if (dict.found("cutoff")) {
+        p.cutoff = dict.getScalar("cutoff", dim::length);
+        if (!(*p.cutoff > 0)) throw dict.error("cutoff", "must be positive, got " + numberText(*p.cutoff));
+        // The pair force reuses the kernel's neighbour list (no second search per step).
+        if (*p.cutoff > kernelSupport * (1 + 1e-12))
+            throw dict.error("cutoff", "exceeds the kernel support radius " + numberText(kernelSupport) +
+                                           " m; the pairs come from the kernel's neighbour list: lower the "
+                                           "cutoff or raise hByDx in system/sphSchemes");
+    }
+    return p;
+}
+
+double sigmaPerPairStrength(int dimension, double dx, double cutoff)
+{
+    // SPEC.md section 8 (derived: the Kirkwood-Buff integral of the pair force across a plane).
+    if (dimension == 3) {
+        const double n = 1.0 / (dx * dx * dx);
+        return 0.04236 * n * n * std::pow(cutoff, 5);
+    }
+    const double n = 1.0 / (dx * dx);
+    return 0.04757 * n * n * std::pow(cutoff, 4);
+}
+
+}  // namespace spherule

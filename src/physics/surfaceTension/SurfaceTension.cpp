@@ -1,0 +1,173 @@
+#include "physics/surfaceTension/SurfaceTension.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "physics/flow/FlowSettings.hpp"
+
+namespace spherule {
+
+namespace {
+std::string fmt(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s << std::setprecision(precision) << v;
+    return s.str();
+}
+
+constexpr int solidPhase = 0;
+constexpr int liquidPhase = 1;
+
+// The cohesion offset of the interior pressure (SPEC.md section 8, derived), per sigma/H.
+constexpr double cohesionOffsetBySigmaPerH(int dim) { return dim == 3 ? 7.06 : 6.38; }
+}  // namespace
+
+template <int Dim>
+SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
+    : properties_(readSurfaceProperties(sim.caseDir, sim.kernel.support()))
+{
+    if (sim.physics.surfaceTension.options) sim.physics.surfaceTension.options->checkKeywords({});
+    if (!sim.physics.flow.on)
+        throw Error(sim.physics.where, "surfaceTension", "surface tension needs flow on");
+    const FlowSettings flow = readFlowSettings(sim.caseDir, sim.physics);
+    const PhaseDensities rho = readDensities(sim.caseDir);
+    fixedSolids_ = flow.solidMotion == SolidMotion::fixed;
+    implicitViscosity_ = flow.viscosity == ViscosityScheme::implicitEuler;
+    rhoLiquid_ = rho.liquid;
+    muLiquid_ = flow.muLiquid;
+
+    cutoff_ = properties_.cutoff ? *properties_.cutoff : sim.kernel.support();
+    // SPEC.md section 8: sigma = C_d s n^2 H^(d+2) at the initial number density n = dx^-d.
+    const double sigmaPerS = sigmaPerPairStrength(Dim, sim.dx, cutoff_);
+    sLiquid_ = properties_.sigma ? *properties_.sigma / sigmaPerS : *properties_.s;
+    sigma_ = sLiquid_ * sigmaPerS;
+    const double sLiquidSolid = properties_.liquidSolidRatio() * sLiquid_;
+    strength_[liquidPhase][liquidPhase] = sLiquid_;
+    strength_[liquidPhase][solidPhase] = strength_[solidPhase][liquidPhase] = sLiquidSolid;
+    strength_[solidPhase][solidPhase] = properties_.sSolidRatio * sLiquid_;
+
+    // Time-step limits (SPEC.md sections 8, 9), on the liquid's properties and the kernel h.
+    const TimeStepFactors& f = sim.schemes.timeStep;
+    capillaryFactor_ = f.capillary;
+    capillaryViscous_ = f.capillaryViscous;
+    const double h = h_ = sim.kernel.h();
+    // Morris 2000: dt <= c sqrt(rho h^3 / (2 pi sigma)), the inertial regime.
+    capillaryDeltaT_ = capillaryFactor_ * std::sqrt(rhoLiquid_ * h * h * h / (2 * std::numbers::pi * sigma_));
+    limit_ = {capillaryDeltaT_, "capillary"};
+    capillaryViscousDeltaT_ = 0;
+    if (implicitViscosity_) {
+        // Galusinski & Vigneaux 2008: dt <= (c2 tau_mu + sqrt((c2 tau_mu)^2 + 4 c1 tau_rho^2)) / 2,
+        // which tends to sqrt(c1) tau_rho (Morris's limit for c1 = 0.01) at small Oh and to
+        // c2 tau_mu at large Oh. Implicit viscosity damps the capillary modes, so this limit
+        // replaces the inertial one where it is the larger.
+        const double tauMu = muLiquid_ * h / sigma_;
+        const double tauRho = std::sqrt(rhoLiquid_ * h * h * h / sigma_);
+        const double c1 = capillaryViscous_[0], c2 = capillaryViscous_[1];
+        capillaryViscousDeltaT_ = 0.5 * (c2 * tauMu + std::sqrt(c2 * tauMu * c2 * tauMu + 4 * c1 * tauRho * tauRho));
+        if (capillaryViscousDeltaT_ > limit_.value) limit_ = {capillaryViscousDeltaT_, "capillaryViscous"};
+    }
+}
+
+template <int Dim>
+void SurfaceTension<Dim>::initialise(Simulation<Dim>& sim)
+{
+    const auto U = sim.particles.findVector("U");
+    if (!U) throw Error(sim.physics.where, "surfaceTension", "surface tension needs flow on (no velocity field U)");
+    velocity_ = *U;
+    const auto& phase = sim.particles[sim.fields.phase];
+    bool anyLiquid = false;
+    for (const auto p : phase) anyLiquid = anyLiquid || p == liquidPhase;
+    if (!anyLiquid)
+        throw Error(sim.physics.where, "surfaceTension",
+                    "surface tension is on but no particle is liquid (set `phase liquid` on a region of "
+                    "system/particleDict, or surfaceTension off)");
+}
+
+template <int Dim>
+void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
+{
+    Stopwatch watch;
+    const auto& nl = sim.neighbours;
+    const auto& phase = sim.particles[sim.fields.phase];
+    const auto& m = sim.particles[sim.fields.mass];
+    auto& U = sim.particles[velocity_];
+    const std::size_t n = U.size();
+    const double H = cutoff_;
+    const double wave = 1.5 * std::numbers::pi / H;  // cos(3 pi r / (2 H))
+    const bool fixedSolids = fixedSolids_;
+    const auto strength = strength_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        const int pa = phase[a] == liquidPhase ? liquidPhase : solidPhase;
+        if (fixedSolids && pa == solidPhase) continue;
+        Vec<Dim> F = Vec<Dim>::Zero();
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
+            const double r = nl.r[q];
+            if (r > H || !(r > 0)) continue;  // coincident particles have no direction
+            const int pb = phase[nl.neighbour[q]] == liquidPhase ? liquidPhase : solidPhase;
+            // SPEC.md section 8 (paper eq. 7, erratum 1: repulsive core).
+            F += (strength[pa][pb] * std::cos(wave * r) / r) * nl.rab[q];
+        }
+        U[a] += (dt / m[a]) * F;  // u* = u^n + dt F_a / m_a (SPEC.md section 5, step 1)
+    }
+    ++steps_;
+    forceSeconds_ += watch.seconds();
+}
+
+template <int Dim>
+std::string SurfaceTension<Dim>::timingSummary() const
+{
+    std::ostringstream o;
+    o << "  surfaceTension: pairwise force " << fmt(forceSeconds_, 4) << " s (" << steps_ << " steps, "
+      << fmt(steps_ > 0 ? 1e3 * forceSeconds_ / static_cast<double>(steps_) : 0.0, 4) << " ms each)\n";
+    return o.str();
+}
+
+template <int Dim>
+void SurfaceTension<Dim>::describe(Log& log) const
+{
+    const SurfaceProperties& p = properties_;
+    const double theta =
+        std::acos(std::clamp(2 * strength_[liquidPhase][solidPhase] / sLiquid_ - 1, -1.0, 1.0)) * 180 / std::numbers::pi;
+    const double Oh = muLiquid_ / std::sqrt(rhoLiquid_ * sigma_ * h_);
+    std::ostringstream o;
+    o << "  surfaceTension       pairwise force F_a = sum_b s_ab cos(3 pi r/(2 H)) r_ab/r, r <= H (SPEC.md 8)\n";
+    o << "    sigma            " << (p.sigma ? "  " : "= ") << fmt(sigma_) << " N/m"
+      << (p.sigma ? "" : " (from the raw s and the calibration)") << '\n';
+    o << "    s (s_ll)         " << (p.s ? "  " : "= ") << fmt(sLiquid_) << (Dim == 3 ? " N" : " N/m")
+      << (p.sigma ? " (sigma = " + std::string(Dim == 3 ? "0.04236 s n^2 H^5" : "0.04757 s n^2 H^4") +
+                        ", n = dx^-" + std::to_string(Dim) + ")"
+                  : std::string())
+      << '\n';
+    o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << fmt(cutoff_) << " m"
+      << (p.cutoff ? "" : " (the kernel support radius)") << '\n';
+    o << "    s_ls             = " << fmt(strength_[liquidPhase][solidPhase]) << " (sRatio "
+      << fmt(strength_[liquidPhase][solidPhase] / sLiquid_) << (p.sRatio ? ")" : " from the contact angle)") << '\n';
+    o << "    contactAngle     " << (p.contactAngle ? "  " : "= ") << fmt(theta)
+      << " degrees (cos theta = 2 s_ls/s_ll - 1)\n";
+    o << "    s_ss             = " << fmt(strength_[solidPhase][solidPhase]) << " (sSolidRatio " << fmt(p.sSolidRatio)
+      << ")\n";
+    o << "    force on solids    " << (fixedSolids_ ? "none (solidMotion fixed)" : "yes") << '\n';
+    o << "    capillary dt     = " << fmt(capillaryDeltaT_) << " s (Morris 2000: " << fmt(capillaryFactor_)
+      << " sqrt(rho h^3/(2 pi sigma)))" << (limit_.name == "capillary" ? ", the surface-tension limit" : "")
+      << '\n';
+    if (implicitViscosity_)
+        o << "    capillaryViscous dt= " << fmt(capillaryViscousDeltaT_)
+          << " s (Galusinski & Vigneaux 2008, c1 " << fmt(capillaryViscous_[0]) << ", c2 "
+          << fmt(capillaryViscous_[1]) << ")" << (limit_.name == "capillaryViscous" ? ", the surface-tension limit" : "")
+          << '\n';
+    else
+        o << "    capillaryViscous   not a limit: explicit viscosity\n";
+    o << "    Oh at h          = " << fmt(Oh, 4) << " (mu/sqrt(rho sigma h) = tau_mu/tau_rho, liquid)\n";
+    o << "    cohesion offset  = " << fmt(cohesionOffsetBySigmaPerH(Dim) * sigma_ / cutoff_) << " Pa (predicted "
+      << fmt(cohesionOffsetBySigmaPerH(Dim)) << " sigma/H, added to the Laplace pressure)\n";
+    log.stream() << o.str();
+}
+
+template class SurfaceTension<2>;
+template class SurfaceTension<3>;
+
+}  // namespace spherule

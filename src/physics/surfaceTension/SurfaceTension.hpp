@@ -1,0 +1,68 @@
+#pragma once
+// Surface tension and wetting by pairwise forces (paper eq. 6-7 with the sign erratum fixed;
+// SPEC.md section 8):
+//   F_a = sum_b s_ab cos(3 pi r / (2 H)) r_ab / r  for r <= H,
+// repulsive for r < H/3, attractive for H/3 < r < H, with s_ab = s_ll, s_ls or s_ss by the
+// phases of the pair. In the `forces` hook, u* += dt F_a / m_a on every particle that moves
+// (liquid, and solids unless solidMotion fixed), before the viscous step, so that implicit
+// viscosity damps the capillary modes; the projection that follows balances the cohesion by
+// pressure. The pairs are those of the kernel's neighbour list (H <= support).
+// Time step: the capillary limit of Morris (2000) and, with implicit viscosity, the
+// viscous-regime limit of Galusinski & Vigneaux (2008).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "physics/PhysicsModule.hpp"
+#include "physics/surfaceTension/SurfaceProperties.hpp"
+
+namespace spherule {
+
+template <int Dim>
+class SurfaceTension : public PhysicsModule<Dim> {
+public:
+    // Reads constant/surfaceProperties, the densities and viscosities and the flow options;
+    // every input error is thrown here.
+    explicit SurfaceTension(const Simulation<Dim>& sim);
+
+    std::string name() const override { return "surfaceTension"; }
+    void registerFields(Simulation<Dim>&) override {}
+    void initialise(Simulation<Dim>& sim) override;
+    void describe(Log& log) const override;
+
+    TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const override { return limit_; }
+    void forces(Simulation<Dim>& sim, double dt) override;
+    std::string timingSummary() const override;
+
+    double sigma() const { return sigma_; }          // requested, or derived from a raw s
+    double pairStrength() const { return sLiquid_; } // s_ll
+    double cutoff() const { return cutoff_; }        // H
+    double capillaryDeltaT() const { return capillaryDeltaT_; }
+    double capillaryViscousDeltaT() const { return capillaryViscousDeltaT_; }
+
+private:
+    SurfaceProperties properties_;
+    double cutoff_ = 0;   // H
+    double h_ = 0;        // kernel smoothing length
+    double sigma_ = 0;
+    double sLiquid_ = 0;  // s_ll
+    // s_ab by (phase_a, phase_b), 0 solid, 1 liquid.
+    std::array<std::array<double, 2>, 2> strength_{};
+    bool fixedSolids_ = false;  // flow solidMotion fixed: solids take no force
+    bool implicitViscosity_ = true;
+    double rhoLiquid_ = 0, muLiquid_ = 0;
+
+    double capillaryDeltaT_ = 0, capillaryViscousDeltaT_ = 0;
+    double capillaryFactor_ = 0.25;
+    std::array<double, 2> capillaryViscous_{};
+    TimeStepLimit limit_;
+
+    VectorField velocity_;
+    double forceSeconds_ = 0;
+    long long steps_ = 0;
+};
+
+extern template class SurfaceTension<2>;
+extern template class SurfaceTension<3>;
+
+}  // namespace spherule

@@ -1,0 +1,3 @@
+# unit tests: function objects
+spherule_unit_test(test_functionObjects ShapeTest.cpp)
+target_link_libraries(test_functionObjects PRIVATE spherule_functionObjects)

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Bad solid-motion input (CASES.md flow row, SPEC.md 7) on tutorials/flow/spinningGrain at a
+coarse spacing. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, exit status 1,
+nothing written by spherule: an unknown solidMotion name (the valid one suggested), and
+solidMotion viscous with solid.mu <= liquid.mu. Warning, not error: solidMotion viscous with
+solid.mu below 1e3 liquid.mu gives a located `Warning:` line, exit 0, and the run reaches its
+end time."""
+import os
+import re
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import casekit  # noqa: E402
+
+PHYSICS, TRANSPORT = "constant/physicsProperties", "constant/transportProperties"
+
+
+def main():
+    case = casekit.copy_case("flow/spinningGrain", name="badInput")
+    casekit.set_entry(case, "system/particleDict", "spacing", "0.1")
+    casekit.set_entry(case, "system/controlDict", "endTime", "0.01")
+    casekit.set_entry(case, "system/controlDict", "writeInterval", "0.01")
+    casekit.run(["spheruleParticles"], cwd=case)
+    pristine = {f: open(os.path.join(case, f)).read() for f in (PHYSICS, TRANSPORT)}
+
+    def prepare(settings):
+        for f, text in pristine.items():
+            with open(os.path.join(case, f), "w") as fh:
+                fh.write(text)
+        for d in casekit.time_dirs(case)[1:] + ["postProcessing"]:
+            shutil.rmtree(os.path.join(case, d), ignore_errors=True)
+        for f, entry, value in settings:
+            casekit.set_entry(case, f, entry, value)
+
+    ok = True
+    errors = [
+        ("unknown name", [(PHYSICS, "flow.solidMotion", "rigd")],
+         r"^constant/physicsProperties:\d+(:\d+)?: flow\.solidMotion: .*\(did you mean rigid\?\)"),
+        ("viscous mu_s = mu_l", [(PHYSICS, "flow.solidMotion", "viscous"), (TRANSPORT, "solid.mu", "1")],
+         r"^constant/transportProperties:\d+(:\d+)?: solid\.mu: solidMotion viscous needs solid\.mu above liquid\.mu"),
+        ("viscous mu_s < mu_l", [(PHYSICS, "flow.solidMotion", "viscous"), (TRANSPORT, "solid.mu", "0.5")],
+         r"^constant/transportProperties:\d+(:\d+)?: solid\.mu: solidMotion viscous needs solid\.mu above liquid\.mu"),
+    ]
+    for label, settings, pattern in errors:
+        prepare(settings)
+        before = sorted(os.listdir(case))
+        result = casekit.run(["spherule"], cwd=case, check=False)
+        wrote = sorted(set(os.listdir(case)) - set(before) - {"log.spherule"})
+        lines = result.stderr.strip().splitlines()
+        message = lines[-1] if lines else ""
+        passed = result.returncode == 1 and re.search(pattern, message) is not None and not wrote
+        ok &= passed
+        print("%-20s exit %d  %s%s  %s" % (label, result.returncode, message,
+                                          "  wrote " + " ".join(wrote) if wrote else "", "ok" if passed else "FAIL"))
+
+    prepare([(PHYSICS, "flow.solidMotion", "viscous"), (TRANSPORT, "solid.mu", "10")])
+    result = casekit.run(["spherule"], cwd=case, check=False)
+    warnings = [l for l in (result.stdout + result.stderr).splitlines()
+                if re.search(r"Warning.*constant/transportProperties: solid\.mu: solidMotion viscous", l)]
+    dirs = casekit.time_dirs(case)
+    passed = result.returncode == 0 and bool(warnings) and abs(float(dirs[-1]) - 0.01) < 1e-9
+    ok &= passed
+    print("%-20s exit %d  %s; last time %s  %s" % ("viscous mu_s = 10 mu_l", result.returncode,
+                                                   warnings[0] if warnings else "(no warning)", dirs[-1],
+                                                   "ok" if passed else "FAIL"))
+    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

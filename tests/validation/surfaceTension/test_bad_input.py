@@ -1,0 +1,121 @@
+"""Bad surface-tension input (CASES.md, SPEC.md 8), on tutorials/surfaceTension/sphericalDroplet
+as a small 2D drop. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, exit status 1,
+nothing written by the failing application: negative sigma, sigma with the wrong dimensions,
+negative raw s, a contact angle of 0 or 180 degrees (the range is open), an unknown keyword
+(the valid one suggested), a cutoff beyond the kernel support, surface tension with flow off,
+and surface tension on with no liquid particle (found when the solver reads the particles).
+A valid contact angle and raw s run to the end time."""
+import os
+import re
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import casekit  # noqa: E402
+
+SURFACE = "constant/surfaceProperties"
+PHYSICS = "constant/physicsProperties"
+PARTICLES = "system/particleDict"
+APPLICATIONS = ("spheruleParticles", "spherule")
+
+
+def snapshot(case):
+    """Every file under the case with its size and modification time."""
+    out = {}
+    for root, _, files in os.walk(case):
+        for f in files:
+            path = os.path.join(root, f)
+            st = os.stat(path)
+            out[os.path.relpath(path, case)] = (st.st_size, st.st_mtime_ns)
+    return out
+
+
+def run_case(case):
+    """Runs the applications in order until one fails; returns (app, result, files it changed)."""
+    for app in APPLICATIONS:
+        before = snapshot(case)
+        result = casekit.run([app], cwd=case, check=False)
+        after = snapshot(case)
+        changed = sorted(k for k in after if before.get(k) != after[k])
+        if result.returncode != 0:
+            return app, result, changed
+    return app, result, changed
+
+
+def main():
+    case = casekit.copy_case("surfaceTension/sphericalDroplet", name="badInput")
+    casekit.set_entry(case, PHYSICS, "dimension", "2")
+    dx = float(casekit.get_entry(case, PARTICLES, "spacing"))
+    casekit.set_entry(case, PARTICLES, "regions.drop.radius", "%.12g" % (6 * dx))
+    end = float(casekit.get_entry(case, "system/controlDict", "maxDeltaT"))
+    casekit.set_entry(case, "system/controlDict", "endTime", end)
+    casekit.set_entry(case, "system/controlDict", "writeInterval", end)
+    pristine = {f: open(os.path.join(case, f)).read() for f in (SURFACE, PHYSICS, PARTICLES)}
+
+    def prepare(settings, edit=None):
+        for f, text in pristine.items():
+            with open(os.path.join(case, f), "w") as fh:
+                fh.write(text)
+        for d in casekit.time_dirs(case) + ["postProcessing"]:
+            shutil.rmtree(os.path.join(case, d), ignore_errors=True)
+        for file, entry, value in settings:
+            casekit.set_entry(case, file, entry, value)
+        if edit:
+            file, change = edit
+            path = os.path.join(case, file)
+            text = open(path).read()
+            with open(path, "w") as fh:
+                fh.write(change(text))
+
+    located = r"^constant/surfaceProperties:\d+(:\d+)?: "
+    errors = [
+        ("negative sigma", [(SURFACE, "sigma", "[1 0 -2 0 0 0 0] -0.5")], None,
+         located + r"sigma: must be positive"),
+        ("sigma dimensions", [(SURFACE, "sigma", "[1 -1 -2 0 0 0 0] 1")], None,
+         located + r"sigma: .*dimension"),
+        ("negative raw s", [], (SURFACE, lambda t: re.sub(r"\nsigma\s[^\n]*", "\ns -2;", t)),
+         located + r"s: must be positive"),
+        ("contact angle 0", [(SURFACE, "contactAngle", "0")], None,
+         located + r"contactAngle: must lie strictly between 0 and 180"),
+        ("contact angle 180", [(SURFACE, "contactAngle", "180")], None,
+         located + r"contactAngle: must lie strictly between 0 and 180"),
+        ("unknown keyword", [], (SURFACE, lambda t: re.sub(r"\nsigma(\s)", r"\nsigam\1", t)),
+         located + r"sigam: unknown keyword \(did you mean sigma\?\)"),
+        ("cutoff too large", [(SURFACE, "cutoff", "[0 1 0 0 0 0 0] %.12g" % (10 * dx))], None,
+         located + r"cutoff: exceeds the kernel support radius"),
+        ("flow off", [(PHYSICS, "flow", "off")], None,
+         r"^constant/physicsProperties:\d+(:\d+)?: surfaceTension: surface tension needs flow on"),
+        ("no liquid", [(PARTICLES, "regions.drop.phase", "solid"), (PHYSICS, "flow.solidMotion", "fixed")], None,
+         r"^constant/physicsProperties(:\d+)*: surfaceTension: .*no particle is liquid"),
+    ]
+    ok = True
+    for label, settings, edit, pattern in errors:
+        prepare(settings, edit)
+        app, result, changed = run_case(case)
+        lines = result.stderr.strip().splitlines()
+        message = lines[-1] if lines else ""
+        passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
+        ok &= passed
+        print("%-18s %-17s exit %d  %s%s  %s" % (label, app, result.returncode, message,
+                                                 "  wrote " + " ".join(changed) if changed else "",
+                                                 "ok" if passed else "FAIL"))
+
+    # Valid: a contact angle and the raw pair strength instead of sigma.
+    for label, settings, edit in [
+        ("contact angle 60", [(SURFACE, "contactAngle", "60")], None),
+        ("raw s", [], (SURFACE, lambda t: re.sub(r"\nsigma\s[^\n]*", "\ns 0.2;", t))),
+    ]:
+        prepare(settings, edit)
+        app, result, _ = run_case(case)
+        dirs = casekit.time_dirs(case)
+        last = dirs[-1] if dirs else "none"
+        passed = result.returncode == 0 and last != "none" and abs(float(last) - end) < 1e-9 * end
+        ok &= passed
+        print("%-18s %-17s exit %d  last time written %s  %s" % (label, app, result.returncode, last,
+                                                                 "ok" if passed else "FAIL"))
+    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""Spherical droplet at rest: pressure against distance from the centroid at the last written
+time, with the reference dp = 7.06 sigma/H + 2 sigma/R in 3D (6.38 sigma/H + sigma/R in 2D),
+the cohesion offset of the pairwise force plus the Laplace pressure (SPEC.md section 8);
+writes sphericalDroplet.png. R is the volume-equivalent radius of the particles."""
+import math
+import os
+import re
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import meshio
+import numpy as np
+
+case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
+log = open(os.path.join(case, "log.spherule")).read()
+sigma = float(re.search(r"\n    sigma\s+=?\s*([0-9.eE+-]+) N/m", log).group(1))
+H = float(re.search(r"cutoff \(H\)\s+=?\s*([0-9.eE+-]+) m", log).group(1))
+dx = float(re.search(r"spacing \(dx\)\s+([0-9.eE+-]+)", log).group(1))
+dim = int(re.search(r"\n  dimension\s+([23])", log).group(1))
+
+times = sorted((float(d), d) for d in os.listdir(case)
+               if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")))
+mesh = meshio.read(os.path.join(case, times[-1][1], "particles.vtu"))
+x = mesh.points[:, :dim] - mesh.points[:, :dim].mean(axis=0)
+n = len(x)
+R = math.sqrt(n * dx ** 2 / math.pi) if dim == 2 else (3 * n * dx ** 3 / (4 * math.pi)) ** (1.0 / 3)
+r = np.linalg.norm(x, axis=1)
+p = np.asarray(mesh.point_data["p"]).ravel()
+offset = (6.38 if dim == 2 else 7.06) * sigma / H
+reference = offset + (1 if dim == 2 else 2) * sigma / R
+inner = r < 0.5 * R
+dp = float(p[inner].mean())
+
+plt.plot(r / R, p, ".", ms=3, label="Spherule, t = %s" % times[-1][1])
+plt.axhline(reference, color="k", ls="--", label="offset + Laplace = %.4g Pa" % reference)
+plt.axhline(offset, color="grey", ls=":", label="cohesion offset %.3g sigma/H" % (offset * H / sigma))
+plt.axvline(0.5, color="grey", lw=0.5)
+plt.xlabel("r / R"); plt.ylabel("p (Pa)"); plt.legend()
+plt.title("%dD drop, R/dx = %.1f: inner-half mean %.4g Pa (%+.1f%%)" % (dim, R / dx, dp, 100 * (dp / reference - 1)))
+plt.savefig(os.path.join(case, "sphericalDroplet.png"), dpi=100)
+print("R = %.5g (R/dx %.2f); mean p of the inner half %.6g Pa, reference %.6g Pa (%+.2f%%)"
+      % (R, R / dx, dp, reference, 100 * (dp / reference - 1)))
