@@ -86,3 +86,11 @@ set_tests_properties(surfaceLaplace2D PROPERTIES DISABLED TRUE)
 spherule_python_test(surfaceLaplace3D surfaceTension/test_laplace.py validation 3 0.5)
 set_tests_properties(surfaceLaplace3D PROPERTIES DISABLED TRUE)
 spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation)
+# S3 viscous relaxation, 2D, R/dx = 20, Oh = 10 (tutorial surfaceTension/viscousRelaxation): gamma within
+# 10% of sigma/(mu R), halving dt changes it by <= 2%. Disabled, not loosened: at a fixed dt of
+# 0.5 tau_rho (0.00864 s) gamma/(sigma_requested/(mu R)) = 0.247 (after a fast transient the
+# aspect ratio creeps: 1.043 -> 1.037 from t = 2 to 10), at 1.0 tau_rho the drop goes unstable
+# (|u|max 4.9, ratio 2.29); not the S1 excess (1.5x would be faster). At the default limit
+# (0.1 tau_rho) the two runs take ~17000 steps: far beyond 60 s.
+spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
+set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
