@@ -4,19 +4,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/Format.hpp"
 #include "kernels/LatticeSums.hpp"
 #include "physics/Modules.hpp"
 
 namespace spherule {
 
 namespace {
-std::string fmt(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(precision) << v;
-    return s.str();
-}
-
 std::string onOff(const ModelSwitch& s) { return s.on ? "on" : "off"; }
 }  // namespace
 
@@ -81,20 +75,20 @@ void SolverLoop<Dim>::printSettings() const
     o << "  surfaceTension       " << onOff(p.surfaceTension) << '\n';
     o << "  gravity              " << onOff(p.gravity) << '\n';
     o << "  particles          = " << s.particles.size() << '\n';
-    o << "  spacing (dx)         " << fmt(s.dx) << " m\n";
+    o << "  spacing (dx)         " << formatNumber(s.dx) << " m\n";
     o << "  kernel               " << kernelName(s.schemes.kernel) << '\n';
-    o << "  hByDx                " << fmt(s.schemes.hByDx) << '\n';
-    o << "  h                  = " << fmt(s.kernel.h()) << " m\n";
-    o << "  support radius     = " << fmt(s.kernel.support()) << " m\n";
-    o << "  eta2ByH2             " << fmt(s.schemes.eta2ByH2) << '\n';
-    o << "  K_ref              = " << fmt(s.freeSurface.referenceSumF(), 10)
+    o << "  hByDx                " << formatNumber(s.schemes.hByDx) << '\n';
+    o << "  h                  = " << formatNumber(s.kernel.h()) << " m\n";
+    o << "  support radius     = " << formatNumber(s.kernel.support()) << " m\n";
+    o << "  eta2ByH2             " << formatNumber(s.schemes.eta2ByH2) << '\n';
+    o << "  K_ref              = " << formatNumber(s.freeSurface.referenceSumF(), 10)
       << "  (lattice full-support sum of V F; continuous integral "
-      << fmt(LatticeSums<Dim>::continuousIntegralF(s.kernel) / std::pow(s.dx, 0), 10) << ")\n";
-    o << "  freeSurface          { shepardThreshold " << fmt(s.freeSurface.settings().shepardThreshold)
-      << "; bandWidthByDx " << fmt(s.freeSurface.settings().bandWidth / s.dx) << "; }\n";
+      << formatNumber(LatticeSums<Dim>::continuousIntegralF(s.kernel) / std::pow(s.dx, 0), 10) << ")\n";
+    o << "  freeSurface          { shepardThreshold " << formatNumber(s.freeSurface.settings().shepardThreshold)
+      << "; bandWidthByDx " << formatNumber(s.freeSurface.settings().bandWidth / s.dx) << "; }\n";
     o << "  free-surface band  = " << s.freeSurface.gatedCount() << " particles\n";
     o << "  neighbour pairs    = " << s.neighbours.pairs() << " ("
-      << fmt(static_cast<double>(s.neighbours.pairs()) / std::max<std::size_t>(1, s.particles.size()), 4)
+      << formatNumber(static_cast<double>(s.neighbours.pairs()) / std::max<std::size_t>(1, s.particles.size()), 4)
       << " per particle)\n";
     o << "  particles move     = " << (moving_ ? "yes (neighbours rebuilt every step)" : "no (neighbours built once)")
       << '\n';
@@ -135,8 +129,8 @@ void SolverLoop<Dim>::step()
     const TimeStepLimit limit = stabilityLimit();
     const double dt = time_->chooseDeltaT(limit.value, limit.name.empty() ? "none" : limit.name);
     if (time_->exceedsStabilityLimit())
-        log_.warning("the fixed deltaT " + fmt(dt) + " exceeds the " + limit.name + " stability limit " +
-                     fmt(limit.value));
+        log_.warning("the fixed deltaT " + formatNumber(dt) + " exceeds the " + limit.name + " stability limit " +
+                     formatNumber(limit.value));
 
     // The paper's Algorithm 1 (ARCHITECTURE.md "The step") with the explicit body forces
     // ahead of the viscous step (SPEC.md sections 5, 6): u* = u^n + dt (g + F_int/m),
@@ -199,7 +193,7 @@ void SolverLoop<Dim>::printProgress(const Stopwatch& wall) const
     const double done = time_->value() - start;
     const double total = time_->controls().endTime - start;
     std::ostringstream o;
-    o << "Time = " << time_->timeName() << "  step " << time_->timeIndex() << "  dt " << fmt(time_->deltaT(), 4)
+    o << "Time = " << time_->timeName() << "  step " << time_->timeIndex() << "  dt " << formatNumber(time_->deltaT(), 4)
       << " (" << time_->boundName();
     if (time_->limitName() != time_->boundName()) o << ", fitted to " << time_->limitName();
     o << ")";
@@ -207,8 +201,8 @@ void SolverLoop<Dim>::printProgress(const Stopwatch& wall) const
         const std::string p = m->progress();
         if (!p.empty()) o << "  " << p;
     }
-    o << "  wall " << fmt(elapsed, 4) << " s";
-    if (done > 0 && total > done) o << "  ETA " << fmt(elapsed * (total - done) / done, 3) << " s";
+    o << "  wall " << formatNumber(elapsed, 4) << " s";
+    if (done > 0 && total > done) o << "  ETA " << formatNumber(elapsed * (total - done) / done, 3) << " s";
     if (time_->writeTime()) o << "  [written]";
     log_.info(o.str());
 }
@@ -219,13 +213,13 @@ void SolverLoop<Dim>::printSummary(double wall) const
     std::ostringstream o;
     o << "\nEnd: " << time_->stopReason() << " at time " << time_->timeName() << "\n";
     o << "  steps                " << steps_ << '\n';
-    o << "  wall time            " << fmt(wall, 4) << " s"
+    o << "  wall time            " << formatNumber(wall, 4) << " s"
       << (Stopwatch::measuresCpuTime() ? " (process CPU time: SPHERULE_CLOCK=cpu)" : "") << '\n';
     if (particleSteps_ > 0)
-        o << "  per particle-step    " << fmt(1e9 * wall / static_cast<double>(particleSteps_), 4) << " ns ("
-          << fmt(static_cast<double>(particleSteps_) / std::max(wall, 1e-12), 4) << " particle-steps/s)\n";
+        o << "  per particle-step    " << formatNumber(1e9 * wall / static_cast<double>(particleSteps_), 4) << " ns ("
+          << formatNumber(static_cast<double>(particleSteps_) / std::max(wall, 1e-12), 4) << " particle-steps/s)\n";
     auto share = [&](const char* what, double t) {
-        o << "  " << std::left << std::setw(21) << what << fmt(t, 4) << " s (" << fmt(100 * t / std::max(wall, 1e-12), 3)
+        o << "  " << std::left << std::setw(21) << what << formatNumber(t, 4) << " s (" << formatNumber(100 * t / std::max(wall, 1e-12), 3)
           << "%)\n";
     };
     share("neighbours", timers_.neighbours);

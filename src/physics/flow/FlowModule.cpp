@@ -5,16 +5,11 @@
 #include <limits>
 #include <sstream>
 
+#include "core/Format.hpp"
+
 namespace spherule {
 
 namespace {
-std::string fmt(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(precision) << v;
-    return s.str();
-}
-
 constexpr int solidPhase = 0;
 }  // namespace
 
@@ -81,7 +76,7 @@ void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
     // (mu_solid <= mu_liquid is an input error, thrown by readFlowSettings).
     if (settings_.solidMotion == SolidMotion::viscous && settings_.muSolid < 1e3 * settings_.muLiquid)
         sim.log.warning("constant/transportProperties: solid.mu: solidMotion viscous with solid.mu " +
-                        fmt(settings_.muSolid) + " Pa s, only " + fmt(settings_.muSolid / settings_.muLiquid, 3) +
+                        formatNumber(settings_.muSolid) + " Pa s, only " + formatNumber(settings_.muSolid / settings_.muLiquid, 3) +
                         " times liquid.mu: the solid will deform (SPEC.md section 7 recommends >= 1e3)");
     updateProperties(sim);
     viscous_.update(sim, mu_, fixed_);
@@ -122,9 +117,9 @@ template <int Dim>
 TimeStepLimit FlowModule<Dim>::maxDeltaT(const Simulation<Dim>&) const
 {
     if (settings_.referenceDeltaT > 0 && limit_.value < 1e-12 * settings_.referenceDeltaT)
-        throw Error("flow: the time step collapsed: the " + limit_.name + " limit is " + fmt(limit_.value) +
-                    " s, below 1e-12 of maxDeltaT " + fmt(settings_.referenceDeltaT) + " s (|u|max " +
-                    fmt(maxSpeed_) + " m/s, |a|max " + fmt(maxAcceleration_) + " m/s^2); " + diagnosis(0));
+        throw Error("flow: the time step collapsed: the " + limit_.name + " limit is " + formatNumber(limit_.value) +
+                    " s, below 1e-12 of maxDeltaT " + formatNumber(settings_.referenceDeltaT) + " s (|u|max " +
+                    formatNumber(maxSpeed_) + " m/s, |a|max " + formatNumber(maxAcceleration_) + " m/s^2); " + diagnosis(0));
     return limit_;
 }
 
@@ -132,9 +127,9 @@ template <int Dim>
 std::string FlowModule<Dim>::diagnosis(double dt) const
 {
     std::ostringstream o;
-    if (dt > 0) o << "dt " << fmt(dt) << " s; ";
-    o << "binding flow limit " << limit_.name << " = " << fmt(limit_.value) << " s (cfl " << fmt(cflDeltaT_)
-      << ", force " << fmt(forceDeltaT_) << ", viscous " << fmt(viscousDeltaT_) << ")";
+    if (dt > 0) o << "dt " << formatNumber(dt) << " s; ";
+    o << "binding flow limit " << limit_.name << " = " << formatNumber(limit_.value) << " s (cfl " << formatNumber(cflDeltaT_)
+      << ", force " << formatNumber(forceDeltaT_) << ", viscous " << formatNumber(viscousDeltaT_) << ")";
     if (pressure_.solves() > 0) o << "; last p solve: " << pressure_.lastReport().str();
     if (viscous_.solves() > 0) o << "; last U solve: " << viscous_.lastReport().str();
     return o.str();
@@ -315,17 +310,17 @@ template <int Dim>
 std::string FlowModule<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    auto each = [](long long its, long long n) { return fmt(n > 0 ? static_cast<double>(its) / n : 0.0, 4); };
-    o << "  flow: viscous terms " << fmt(propertySeconds_, 4) << " s, viscous assembly "
-      << fmt(viscous_.assemblySeconds(), 4) << " s, U solve " << fmt(viscous_.solveSeconds(), 4) << " s ("
+    auto each = [](long long its, long long n) { return formatNumber(n > 0 ? static_cast<double>(its) / n : 0.0, 4); };
+    o << "  flow: viscous terms " << formatNumber(propertySeconds_, 4) << " s, viscous assembly "
+      << formatNumber(viscous_.assemblySeconds(), 4) << " s, U solve " << formatNumber(viscous_.solveSeconds(), 4) << " s ("
       << viscous_.solves() << " solves, " << each(viscous_.iterations(), viscous_.solves()) << " iterations each, "
       << viscous_.method() << ")\n";
-    o << "        p assembly " << fmt(pressure_.assemblySeconds(), 4) << " s, p preconditioner "
-      << fmt(pressure_.computeSeconds(), 4) << " s, p solve " << fmt(pressure_.solveSeconds(), 4) << " s ("
+    o << "        p assembly " << formatNumber(pressure_.assemblySeconds(), 4) << " s, p preconditioner "
+      << formatNumber(pressure_.computeSeconds(), 4) << " s, p solve " << formatNumber(pressure_.solveSeconds(), 4) << " s ("
       << pressure_.solves() << " solves, " << each(pressure_.iterations(), pressure_.solves())
-      << " iterations each, " << pressure_.method() << "), gradient " << fmt(pressure_.correctSeconds(), 4)
-      << " s, forces " << fmt(forceSeconds_, 4) << " s, rigid bodies " << fmt(rigidSeconds_, 4)
-      << " s, advection " << fmt(advectSeconds_, 4) << " s\n";
+      << " iterations each, " << pressure_.method() << "), gradient " << formatNumber(pressure_.correctSeconds(), 4)
+      << " s, forces " << formatNumber(forceSeconds_, 4) << " s, rigid bodies " << formatNumber(rigidSeconds_, 4)
+      << " s, advection " << formatNumber(advectSeconds_, 4) << " s\n";
     return o.str();
 }
 
@@ -339,13 +334,13 @@ void FlowModule<Dim>::describe(Log& log) const
       << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
       << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
       << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; }\n";
-    o << "    solid              mu " << fmt(s.muSolid) << " Pa s";
+    o << "    solid              mu " << formatNumber(s.muSolid) << " Pa s";
     if (s.solidMotion == SolidMotion::rigid)
         o << "; rigid bodies (solid-solid neighbour components) with their particles' linear and angular "
              "momentum, moved by the exact rigid update; in the viscous system they take liquid.mu (solid.mu plays no "
              "part)";
     o << '\n';
-    o << "    liquid             mu " << fmt(s.muLiquid) << " Pa s\n";
+    o << "    liquid             mu " << formatNumber(s.muLiquid) << " Pa s\n";
     o << "    viscosityMean      " << viscosityMeanName(s.viscosityMean) << '\n';
     if (s.gravity) o << "    g                  (" << s.g[0] << ' ' << s.g[1] << ' ' << s.g[2] << ") m/s^2\n";
     if (s.projection == ProjectionScheme::exact)
@@ -356,23 +351,23 @@ void FlowModule<Dim>::describe(Log& log) const
              "p0 = 0 (p is the gauge pressure)";
     o << (s.gradientCorrection ? "; kernel-gradient-corrected divergence and gradient\n" : "\n");
     o << "    closed domain      without free surface: right-hand side projected, gauge "
-      << (s.pRef ? "pRef value " + fmt(s.pRef->value) + " Pa at the particle nearest (" + fmt(s.pRef->point[0]) + " " +
-                       fmt(s.pRef->point[1]) + " " + fmt(s.pRef->point[2]) + ")"
+      << (s.pRef ? "pRef value " + formatNumber(s.pRef->value) + " Pa at the particle nearest (" + formatNumber(s.pRef->point[0]) + " " +
+                       formatNumber(s.pRef->point[1]) + " " + formatNumber(s.pRef->point[2]) + ")"
                  : std::string("minimum pressure 0 (background pressure against the tensile instability)"))
       << '\n';
     o << "    advection          " << advectionName(s.advection)
       << (s.advection == Advection::implicit ? " r += dt u^{n+1}\n" : " r += dt (u^n + u^{n+1})/2\n");
     o << "    linear solvers     p { solver " << s.pSolver.solver << "; preconditioner " << s.pSolver.preconditioner
-      << "; tolerance " << fmt(s.pSolver.tolerance) << "; maxIter " << s.pSolver.maxIter << "; }";
+      << "; tolerance " << formatNumber(s.pSolver.tolerance) << "; maxIter " << s.pSolver.maxIter << "; }";
     if (s.viscosity == ViscosityScheme::implicitEuler)
         o << "  U { solver " << s.uSolver.solver << "; preconditioner " << s.uSolver.preconditioner << "; tolerance "
-          << fmt(s.uSolver.tolerance) << "; maxIter " << s.uSolver.maxIter << "; }";
+          << formatNumber(s.uSolver.tolerance) << "; maxIter " << s.uSolver.maxIter << "; }";
     o << '\n';
-    o << "    explicit viscous dt= " << fmt(viscous_.gershgorinDeltaT()) << " s (Gershgorin, "
-      << (s.viscosity == ViscosityScheme::explicitEuler ? "binding with factor " + fmt(factors_.viscous)
+    o << "    explicit viscous dt= " << formatNumber(viscous_.gershgorinDeltaT()) << " s (Gershgorin, "
+      << (s.viscosity == ViscosityScheme::explicitEuler ? "binding with factor " + formatNumber(factors_.viscous)
                                                         : std::string("not a limit: implicit"))
       << "; rule of thumb 0.125 h^2 rho/mu)\n";
-    o << "    initial limits   = cfl " << fmt(cflDeltaT_) << " s, force " << fmt(forceDeltaT_) << " s\n";
+    o << "    initial limits   = cfl " << formatNumber(cflDeltaT_) << " s, force " << formatNumber(forceDeltaT_) << " s\n";
     log.stream() << o.str();
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/Format.hpp"
 #include "io/Dictionary.hpp"
 
 namespace spherule {
@@ -15,13 +16,6 @@ namespace {
 constexpr double stefanBoltzmann = 5.670374419e-8;  // W/(m^2 K^4)
 // Below this many particles a sweep is too short to repay starting threads.
 constexpr std::size_t parallelThreshold = 4096;
-
-std::string fmt(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(precision) << v;
-    return s.str();
-}
 
 // Pair conductivity of SPEC.md section 2: k_a + k_b, replaced by the harmonic mean
 // 4 k_a k_b / (k_a + k_b) where k jumps. The two agree when k_a = k_b, so the harmonic
@@ -415,11 +409,11 @@ template <int Dim>
 std::string HeatConduction<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    o << "  heat: weights/assembly " << fmt(assemblySeconds_, 4) << " s, update " << fmt(updateSeconds_, 4) << " s";
+    o << "  heat: weights/assembly " << formatNumber(assemblySeconds_, 4) << " s, update " << formatNumber(updateSeconds_, 4) << " s";
     if (options_.scheme == HeatScheme::implicitEuler)
-        o << ", solve " << fmt(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << fmt(computeSeconds_, 4)
+        o << ", solve " << formatNumber(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << formatNumber(computeSeconds_, 4)
           << " s; " << solves_ << " solves, "
-          << fmt(solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0, 4)
+          << formatNumber(solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0, 4)
           << " iterations each, " << solver_->method() << ")";
     o << '\n';
     return o.str();
@@ -432,38 +426,38 @@ void HeatConduction<Dim>::describe(Log& log) const
     std::ostringstream o;
     o << "  heatTransfer         { scheme " << heatSchemeName(options_.scheme) << "; freeSurface "
       << heatFreeSurfaceName(options_.freeSurface) << "; }\n";
-    o << "    solid              k " << fmt(p.solid.k) << " W/(m K); C " << fmt(p.solid.C) << " J/(kg K)\n";
-    o << "    liquid             k " << fmt(p.liquid.k) << " W/(m K); C " << fmt(p.liquid.C) << " J/(kg K)\n";
+    o << "    solid              k " << formatNumber(p.solid.k) << " W/(m K); C " << formatNumber(p.solid.C) << " J/(kg K)\n";
+    o << "    liquid             k " << formatNumber(p.liquid.k) << " W/(m K); C " << formatNumber(p.liquid.C) << " J/(kg K)\n";
     o << "    pair conductivity  harmonic mean 4 k_a k_b/(k_a + k_b) (= k_a + k_b where k is uniform)\n";
-    o << "    T0                 " << fmt(p.T0) << " K\n";
+    o << "    T0                 " << formatNumber(p.T0) << " K\n";
     if (options_.freeSurface == HeatFreeSurface::dirichlet) {
-        o << "    k0                 " << (p.k0 ? fmt(*p.k0) + " W/(m K)" : std::string("the particle's k (pure Dirichlet)"))
+        o << "    k0                 " << (p.k0 ? formatNumber(*p.k0) + " W/(m K)" : std::string("the particle's k (pure Dirichlet)"))
           << '\n';
         o << "    surface term       (k_a + k0)(T_a - T0) times the gated kernel deficiency (paper eq. 13)\n";
     } else {
-        o << "    hConv              " << fmt(p.hConv) << " W/(m^2 K)\n";
-        o << "    emissivity         " << fmt(p.emissivity) << (p.emissivity > 0 ? " (radiation linearised about T^n)" : "")
+        o << "    hConv              " << formatNumber(p.hConv) << " W/(m^2 K)\n";
+        o << "    emissivity         " << formatNumber(p.emissivity) << (p.emissivity > 0 ? " (radiation linearised about T^n)" : "")
           << '\n';
         o << "    surface term       -q(T) delta_a, delta_a = 2 |sum_b V_b grad W_ab| on gated particles\n";
     }
-    if (p.Tm) o << "    Tm                 " << fmt(*p.Tm) << " K\n";
-    if (p.L) o << "    L                  " << fmt(*p.L) << " J/kg\n";
-    if (p.dT) o << "    dT                 " << fmt(*p.dT) << " K\n";
-    o << "    K_ref            = " << fmt(referenceSumF_, 10) << " (lattice sum of V F; K_ref dx^2 = "
-      << fmt(referenceSumF_ * dx_ * dx_, 8) << ")\n";
-    o << "    max diffusivity  = " << fmt(maxDiffusivity_) << " m^2/s\n";
-    o << "    Gershgorin dt    = " << fmt(gershgorinDeltaT_) << " s (2 / max_a sum_b |L_ab|, deficiency diagonal included; "
-      << "= " << fmt(gershgorinDeltaT_ * maxDiffusivity_ / (dx_ * dx_), 5) << " dx^2/alpha)\n";
+    if (p.Tm) o << "    Tm                 " << formatNumber(*p.Tm) << " K\n";
+    if (p.L) o << "    L                  " << formatNumber(*p.L) << " J/kg\n";
+    if (p.dT) o << "    dT                 " << formatNumber(*p.dT) << " K\n";
+    o << "    K_ref            = " << formatNumber(referenceSumF_, 10) << " (lattice sum of V F; K_ref dx^2 = "
+      << formatNumber(referenceSumF_ * dx_ * dx_, 8) << ")\n";
+    o << "    max diffusivity  = " << formatNumber(maxDiffusivity_) << " m^2/s\n";
+    o << "    Gershgorin dt    = " << formatNumber(gershgorinDeltaT_) << " s (2 / max_a sum_b |L_ab|, deficiency diagonal included; "
+      << "= " << formatNumber(gershgorinDeltaT_ * maxDiffusivity_ / (dx_ * dx_), 5) << " dx^2/alpha)\n";
     if (options_.scheme == HeatScheme::explicitEuler) {
         const double dt = timeStepFactor_ * gershgorinDeltaT_;
-        o << "    heat dt limit    = " << fmt(dt) << " s (timeStep.heat " << fmt(timeStepFactor_)
+        o << "    heat dt limit    = " << formatNumber(dt) << " s (timeStep.heat " << formatNumber(timeStepFactor_)
           << " x Gershgorin)\n";
-        o << "    Fourier per step = " << fmt(maxDiffusivity_ * dt / (dx_ * dx_), 5) << " (alpha dt/dx^2 at the limit)\n";
+        o << "    Fourier per step = " << formatNumber(maxDiffusivity_ * dt / (dx_ * dx_), 5) << " (alpha dt/dx^2 at the limit)\n";
     } else {
         o << "    heat dt limit    = none (implicit; maxDeltaT and writeInterval bound dt)\n";
-        o << "    Fourier per step = " << fmt(maxDiffusivity_ / (dx_ * dx_), 5) << " x dt\n";
+        o << "    Fourier per step = " << formatNumber(maxDiffusivity_ / (dx_ * dx_), 5) << " x dt\n";
         o << "    linear solver      T { solver " << solverSettings_.solver << "; preconditioner "
-          << solverSettings_.preconditioner << "; tolerance " << fmt(solverSettings_.tolerance) << "; maxIter "
+          << solverSettings_.preconditioner << "; tolerance " << formatNumber(solverSettings_.tolerance) << "; maxIter "
           << solverSettings_.maxIter << "; }\n";
     }
     log.stream() << o.str();

@@ -1,23 +1,16 @@
 #include "physics/heatConduction/ThermalProperties.hpp"
 
-#include <sstream>
+#include "core/Format.hpp"
 
 namespace spherule {
 
 namespace {
 
-std::string numberText(double v)
-{
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
 double readPositive(const Dictionary& dict, const std::string& key, const Dimensions& dims)
 {
     if (!dict.found(key)) throw dict.error(key, "missing required entry");
     const double v = dict.getScalar(key, dims);
-    if (!(v > 0)) throw dict.error(key, "must be positive, got " + numberText(v));
+    if (!(v > 0)) throw dict.error(key, "must be positive, got " + formatNumber(v));
     return v;
 }
 
@@ -72,17 +65,17 @@ ThermalProperties readThermalProperties(const std::filesystem::path& caseDir, He
                                       "(freeSurface robin)");
     }
     p.hConv = dict.getScalarOr("hConv", 0.0, dim::heatTransferCoeff);
-    if (!(p.hConv >= 0)) throw dict.error("hConv", "must not be negative, got " + numberText(p.hConv));
+    if (!(p.hConv >= 0)) throw dict.error("hConv", "must not be negative, got " + formatNumber(p.hConv));
     p.emissivity = dict.getScalarOr("emissivity", 0.0, dim::none);
     if (!(p.emissivity >= 0 && p.emissivity <= 1))
-        throw dict.error("emissivity", "must lie in [0, 1], got " + numberText(p.emissivity));
+        throw dict.error("emissivity", "must lie in [0, 1], got " + formatNumber(p.emissivity));
     if (freeSurface == HeatFreeSurface::robin && p.emissivity > 0 && !(p.T0 > 0))
         throw dict.error("T0", "radiation needs an absolute temperature (K): T0 must be positive");
 
     if (dict.found("Tm")) p.Tm = dict.getScalar("Tm", dim::temperature);
     if (dict.found("L")) {
         p.L = dict.getScalar("L", dim::specificEnergy);
-        if (!(*p.L >= 0)) throw dict.error("L", "must not be negative, got " + numberText(*p.L));
+        if (!(*p.L >= 0)) throw dict.error("L", "must not be negative, got " + formatNumber(*p.L));
     }
     if (dict.found("dT")) p.dT = readPositive(dict, "dT", dim::temperature);
     return p;

@@ -6,20 +6,10 @@
 #include <limits>
 #include <sstream>
 
+#include "core/Format.hpp"
 #include "io/Dictionary.hpp"
 
 namespace spherule {
-
-namespace {
-
-std::string fmt(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(precision) << v;
-    return s.str();
-}
-
-}  // namespace
 
 PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange)
 {
@@ -84,9 +74,9 @@ void PhaseChange<Dim>::initialise(Simulation<Dim>& sim)
         const double T0 = heat_.properties().T0;
         const double low = std::min(*lo, T0), high = std::max(*hi, T0);
         if (curve_.Tm < low || curve_.Tm > high)
-            sim.log.warning(heat_.properties().where.str() + ": Tm: " + fmt(curve_.Tm) +
-                            " K lies outside the range of the initial temperatures and T0 [" + fmt(low) + ", " +
-                            fmt(high) + "] K: nothing will melt or freeze");
+            sim.log.warning(heat_.properties().where.str() + ": Tm: " + formatNumber(curve_.Tm) +
+                            " K lies outside the range of the initial temperatures and T0 [" + formatNumber(low) + ", " +
+                            formatNumber(high) + "] K: nothing will melt or freeze");
     }
     auto& C = sim.particles[capacity_];
     if (options_.model == PhaseChangeModel::enthalpy) {
@@ -275,7 +265,7 @@ void PhaseChange<Dim>::implicitEnthalpyStep(Simulation<Dim>& sim, double dt)
     if (change > options_.tolerance * scale) {
         ++unconverged_;
         sim.log.warning("phaseChange: enthalpy iteration not converged in " + std::to_string(iterations) +
-                        " iterations (max change " + fmt(change / scale, 3) + " of L + 2 C_m dT)");
+                        " iterations (max change " + formatNumber(change / scale, 3) + " of L + 2 C_m dT)");
     }
     // The surface heat of the last solution; H is the one that solution's power gives.
     heat_.conductionPower(sim, Tsolution_, dt, power_);
@@ -312,10 +302,10 @@ template <int Dim>
 std::string PhaseChange<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    o << "  phaseChange: " << fmt(seconds_, 4) << " s";
+    o << "  phaseChange: " << formatNumber(seconds_, 4) << " s";
     if (picardSteps_ > 0)
         o << " (" << picardSteps_ << " implicit enthalpy steps, "
-          << fmt(static_cast<double>(picardIterations_) / static_cast<double>(picardSteps_), 4)
+          << formatNumber(static_cast<double>(picardIterations_) / static_cast<double>(picardSteps_), 4)
           << " Picard iterations each, " << unconverged_ << " not converged)";
     o << '\n';
     return o.str();
@@ -329,14 +319,14 @@ void PhaseChange<Dim>::describe(Log& log) const
     o << "  phaseChange          { model " << (enthalpy ? "enthalpy" : "effectiveCapacity");
     if (!enthalpy)
         o << "; latentSpreading " << (options_.latentSpreading == LatentSpreading::kernel ? "kernel" : "none");
-    if (enthalpy) o << "; tolerance " << fmt(options_.tolerance) << "; maxIter " << options_.maxIter;
+    if (enthalpy) o << "; tolerance " << formatNumber(options_.tolerance) << "; maxIter " << options_.maxIter;
     o << "; }\n";
-    o << "    melting band       [" << fmt(curve_.Tm - curve_.dT) << ", " << fmt(curve_.Tm + curve_.dT) << "] K (Tm "
-      << fmt(curve_.Tm) << ", dT " << fmt(curve_.dT) << "), L " << fmt(curve_.L) << " J/kg, C_m " << fmt(curve_.Cm())
+    o << "    melting band       [" << formatNumber(curve_.Tm - curve_.dT) << ", " << formatNumber(curve_.Tm + curve_.dT) << "] K (Tm "
+      << formatNumber(curve_.Tm) << ", dT " << formatNumber(curve_.dT) << "), L " << formatNumber(curve_.L) << " J/kg, C_m " << formatNumber(curve_.Cm())
       << " J/(kg K)\n";
     if (enthalpy) {
         o << "    latent release     linear over the band; apparent capacity C_m + L/(2 dT) = "
-          << fmt(curve_.Cm() + curve_.L / (2 * curve_.dT)) << " J/(kg K)\n";
+          << formatNumber(curve_.Cm() + curve_.L / (2 * curve_.dT)) << " J/(kg K)\n";
         o << "    update             "
           << (implicitHeat_ ? "backward Euler in H, Picard on the apparent capacity"
                             : "forward Euler in H (heat dt limit from the sensible capacity)")
@@ -347,12 +337,12 @@ void PhaseChange<Dim>::describe(Log& log) const
                   ? "spread by W, Shepard-normalised (paper eq. 14-15)"
                   : "the particle's own temperature (paper eq. 15)")
           << '\n';
-        o << "    latentBand dt      " << fmt(latentBandFactor_) << " dT per step at the current heating rate\n";
+        o << "    latentBand dt      " << formatNumber(latentBandFactor_) << " dT per step at the current heating rate\n";
     }
     const double dTw = std::abs(heat_.properties().T0 - curve_.Tm);
     if (curve_.L > 0 && dTw > 0)
-        o << "    Stefan number    = " << fmt(curve_.Cl * dTw / curve_.L, 5) << " (C_l |T0 - Tm| / L); dT/|T0 - Tm| = "
-          << fmt(curve_.dT / dTw, 4) << '\n';
+        o << "    Stefan number    = " << formatNumber(curve_.Cl * dTw / curve_.L, 5) << " (C_l |T0 - Tm| / L); dT/|T0 - Tm| = "
+          << formatNumber(curve_.dT / dTw, 4) << '\n';
     log.stream() << o.str();
 }
 

@@ -2,22 +2,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
+#include "core/Format.hpp"
 #include "physics/CaseSettings.hpp"
 
 namespace spherule {
-
-namespace {
-
-std::string numberText(double v)
-{
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-}  // namespace
 
 double SurfaceProperties::liquidSolidRatio() const
 {
@@ -37,10 +26,10 @@ SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, do
         throw dict.error("s", "give either sigma (N/m, calibrated) or the raw pair strength s, not both");
     if (dict.found("sigma")) {
         p.sigma = dict.getScalar("sigma", dim::surfaceTension);
-        if (!(*p.sigma > 0)) throw dict.error("sigma", "must be positive, got " + numberText(*p.sigma));
+        if (!(*p.sigma > 0)) throw dict.error("sigma", "must be positive, got " + formatNumber(*p.sigma));
     } else if (dict.found("s")) {
         p.s = dict.getScalar("s", dim::any);
-        if (!(*p.s > 0)) throw dict.error("s", "must be positive, got " + numberText(*p.s));
+        if (!(*p.s > 0)) throw dict.error("s", "must be positive, got " + formatNumber(*p.s));
     } else {
         throw dict.error("sigma", "missing required entry: the surface tension (N/m) or the raw pair strength s "
                                   "(surfaceTension is on)");
@@ -52,21 +41,21 @@ SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, do
         p.contactAngle = dict.getScalar("contactAngle", dim::angle);
         if (!(*p.contactAngle > 0 && *p.contactAngle < 180))
             throw dict.error("contactAngle",
-                             "must lie strictly between 0 and 180 degrees, got " + numberText(*p.contactAngle));
+                             "must lie strictly between 0 and 180 degrees, got " + formatNumber(*p.contactAngle));
     }
     if (dict.found("sRatio")) {
         p.sRatio = dict.getScalar("sRatio", dim::none);
-        if (!(*p.sRatio >= 0)) throw dict.error("sRatio", "must not be negative, got " + numberText(*p.sRatio));
+        if (!(*p.sRatio >= 0)) throw dict.error("sRatio", "must not be negative, got " + formatNumber(*p.sRatio));
     }
     p.sSolidRatio = dict.getScalarOr("sSolidRatio", p.sSolidRatio, dim::none);
     if (!(p.sSolidRatio >= 0))
-        throw dict.error("sSolidRatio", "must not be negative, got " + numberText(p.sSolidRatio));
+        throw dict.error("sSolidRatio", "must not be negative, got " + formatNumber(p.sSolidRatio));
     if (dict.found("cutoff")) {
         p.cutoff = dict.getScalar("cutoff", dim::length);
-        if (!(*p.cutoff > 0)) throw dict.error("cutoff", "must be positive, got " + numberText(*p.cutoff));
+        if (!(*p.cutoff > 0)) throw dict.error("cutoff", "must be positive, got " + formatNumber(*p.cutoff));
         // The pair force reuses the kernel's neighbour list (no second search per step).
         if (*p.cutoff > kernelSupport * (1 + 1e-12))
-            throw dict.error("cutoff", "exceeds the kernel support radius " + numberText(kernelSupport) +
+            throw dict.error("cutoff", "exceeds the kernel support radius " + formatNumber(kernelSupport) +
                                            " m; the pairs come from the kernel's neighbour list: lower the "
                                            "cutoff or raise hByDx in system/sphSchemes");
     }

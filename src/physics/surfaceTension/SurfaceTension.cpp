@@ -6,18 +6,12 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/Format.hpp"
 #include "physics/flow/FlowSettings.hpp"
 
 namespace spherule {
 
 namespace {
-std::string fmt(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(precision) << v;
-    return s.str();
-}
-
 constexpr int solidPhase = 0;
 constexpr int liquidPhase = 1;
 
@@ -121,8 +115,8 @@ template <int Dim>
 std::string SurfaceTension<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    o << "  surfaceTension: pairwise force " << fmt(forceSeconds_, 4) << " s (" << steps_ << " steps, "
-      << fmt(steps_ > 0 ? 1e3 * forceSeconds_ / static_cast<double>(steps_) : 0.0, 4) << " ms each)\n";
+    o << "  surfaceTension: pairwise force " << formatNumber(forceSeconds_, 4) << " s (" << steps_ << " steps, "
+      << formatNumber(steps_ > 0 ? 1e3 * forceSeconds_ / static_cast<double>(steps_) : 0.0, 4) << " ms each)\n";
     return o.str();
 }
 
@@ -135,35 +129,35 @@ void SurfaceTension<Dim>::describe(Log& log) const
     const double Oh = muLiquid_ / std::sqrt(rhoLiquid_ * sigma_ * h_);
     std::ostringstream o;
     o << "  surfaceTension       pairwise force F_a = sum_b s_ab cos(3 pi r/(2 H)) r_ab/r, r <= H (SPEC.md 8)\n";
-    o << "    sigma            " << (p.sigma ? "  " : "= ") << fmt(sigma_) << " N/m"
+    o << "    sigma            " << (p.sigma ? "  " : "= ") << formatNumber(sigma_) << " N/m"
       << (p.sigma ? "" : " (from the raw s and the calibration)") << '\n';
-    o << "    s (s_ll)         " << (p.s ? "  " : "= ") << fmt(sLiquid_) << (Dim == 3 ? " N" : " N/m")
+    o << "    s (s_ll)         " << (p.s ? "  " : "= ") << formatNumber(sLiquid_) << (Dim == 3 ? " N" : " N/m")
       << (p.sigma ? " (sigma = " + std::string(Dim == 3 ? "0.04236 s n^2 H^5" : "0.04757 s n^2 H^4") +
                         ", n = dx^-" + std::to_string(Dim) + ")"
                   : std::string())
       << '\n';
-    o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << fmt(cutoff_) << " m"
+    o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << formatNumber(cutoff_) << " m"
       << (p.cutoff ? "" : " (the kernel support radius)") << '\n';
-    o << "    s_ls             = " << fmt(strength_[liquidPhase][solidPhase]) << " (sRatio "
-      << fmt(strength_[liquidPhase][solidPhase] / sLiquid_) << (p.sRatio ? ")" : " from the contact angle)") << '\n';
-    o << "    contactAngle     " << (p.contactAngle ? "  " : "= ") << fmt(theta)
+    o << "    s_ls             = " << formatNumber(strength_[liquidPhase][solidPhase]) << " (sRatio "
+      << formatNumber(strength_[liquidPhase][solidPhase] / sLiquid_) << (p.sRatio ? ")" : " from the contact angle)") << '\n';
+    o << "    contactAngle     " << (p.contactAngle ? "  " : "= ") << formatNumber(theta)
       << " degrees (cos theta = 2 s_ls/s_ll - 1)\n";
-    o << "    s_ss             = " << fmt(strength_[solidPhase][solidPhase]) << " (sSolidRatio " << fmt(p.sSolidRatio)
+    o << "    s_ss             = " << formatNumber(strength_[solidPhase][solidPhase]) << " (sSolidRatio " << formatNumber(p.sSolidRatio)
       << ")\n";
     o << "    force on solids    " << (fixedSolids_ ? "none (solidMotion fixed)" : "yes") << '\n';
-    o << "    capillary dt     = " << fmt(capillaryDeltaT_) << " s (Morris 2000: " << fmt(capillaryFactor_)
+    o << "    capillary dt     = " << formatNumber(capillaryDeltaT_) << " s (Morris 2000: " << formatNumber(capillaryFactor_)
       << " sqrt(rho h^3/(2 pi sigma)))" << (limit_.name == "capillary" ? ", the surface-tension limit" : "")
       << '\n';
     if (implicitViscosity_)
-        o << "    capillaryViscous dt= " << fmt(capillaryViscousDeltaT_)
-          << " s (Galusinski & Vigneaux 2008, c1 " << fmt(capillaryViscous_[0]) << ", c2 "
-          << fmt(capillaryViscous_[1]) << ")" << (limit_.name == "capillaryViscous" ? ", the surface-tension limit" : "")
+        o << "    capillaryViscous dt= " << formatNumber(capillaryViscousDeltaT_)
+          << " s (Galusinski & Vigneaux 2008, c1 " << formatNumber(capillaryViscous_[0]) << ", c2 "
+          << formatNumber(capillaryViscous_[1]) << ")" << (limit_.name == "capillaryViscous" ? ", the surface-tension limit" : "")
           << '\n';
     else
         o << "    capillaryViscous   not a limit: explicit viscosity\n";
-    o << "    Oh at h          = " << fmt(Oh, 4) << " (mu/sqrt(rho sigma h) = tau_mu/tau_rho, liquid)\n";
-    o << "    cohesion offset  = " << fmt(cohesionOffsetBySigmaPerH(Dim) * sigma_ / cutoff_) << " Pa (predicted "
-      << fmt(cohesionOffsetBySigmaPerH(Dim)) << " sigma/H, added to the Laplace pressure)\n";
+    o << "    Oh at h          = " << formatNumber(Oh, 4) << " (mu/sqrt(rho sigma h) = tau_mu/tau_rho, liquid)\n";
+    o << "    cohesion offset  = " << formatNumber(cohesionOffsetBySigmaPerH(Dim) * sigma_ / cutoff_) << " Pa (predicted "
+      << formatNumber(cohesionOffsetBySigmaPerH(Dim)) << " sigma/H, added to the Laplace pressure)\n";
     log.stream() << o.str();
 }
 
