@@ -57,6 +57,33 @@ def run(cmd, cwd, check=True, timeout=1800):
     return result
 
 
+def snapshot(case):
+    """Every file under the case with its size and modification time."""
+    out = {}
+    for root, _, files in os.walk(case):
+        for f in files:
+            path = os.path.join(root, f)
+            st = os.stat(path)
+            out[os.path.relpath(path, case)] = (st.st_size, st.st_mtime_ns)
+    return out
+
+
+def changed_files(before, after):
+    """Files written, changed or removed between two snapshots."""
+    return sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+
+
+def run_until_failure(case, applications=("spheruleParticles", "spherule")):
+    """Runs the applications in order until one fails; returns (app, result, files it changed)."""
+    for app in applications:
+        before = snapshot(case)
+        result = run([app], cwd=case, check=False)
+        changed = changed_files(before, snapshot(case))
+        if result.returncode != 0:
+            return app, result, changed
+    return app, result, changed
+
+
 def run_allrun(case, check=True):
     """Runs the case's Allrun; on failure shows the end of every log."""
     result = run(["bash", "./Allrun"], cwd=case, check=False)

@@ -119,15 +119,6 @@ CASES = [
 ERROR_LINE = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+)(:\d+)?: (?P<rest>.+)$")
 
 
-def snapshot(case):
-    listing = set()
-    for root, dirs, files in os.walk(case):
-        for f in files:
-            full = os.path.join(root, f)
-            listing.add((os.path.relpath(full, case), os.path.getmtime(full), os.path.getsize(full)))
-    return listing
-
-
 def check(name, app, edit, expected_file, needle, message):
     case = casekit.copy_case("basic/blockAndDisc", name.replace(" ", "_"))
     if app == "spherule":
@@ -136,7 +127,7 @@ def check(name, app, edit, expected_file, needle, message):
     edit(case)
     if needle:
         needle_line = line_of(case, expected_file, needle)
-    before = snapshot(case)
+    before = casekit.snapshot(case)
     binary = "spherule" if app.startswith("spherule-") else app
     try:
         result = subprocess.run([binary], cwd=case, env=casekit.environment(), capture_output=True, text=True,
@@ -160,9 +151,9 @@ def check(name, app, edit, expected_file, needle, message):
             problems.append("error at line %s, expected line %d: %r" % (match.group("line"), needle_line, line))
         if not re.search(message, line, re.IGNORECASE):
             problems.append("message does not match /%s/: %r" % (message, line))
-    after = snapshot(case)
-    if after != before:
-        problems.append("wrote or changed files: %s" % sorted(f for f, _, _ in after ^ before))
+    changed = casekit.changed_files(before, casekit.snapshot(case))
+    if changed:
+        problems.append("wrote or changed files: %s" % changed)
     return "; ".join(problems)
 
 

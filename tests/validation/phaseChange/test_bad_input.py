@@ -15,30 +15,6 @@ import casekit  # noqa: E402
 
 PROPS = "constant/thermophysicalProperties"
 PHYSICS = "constant/physicsProperties"
-APPLICATIONS = ("spheruleParticles", "spherule")
-
-
-def snapshot(case):
-    """Every file under the case with its size and modification time."""
-    out = {}
-    for root, _, files in os.walk(case):
-        for f in files:
-            path = os.path.join(root, f)
-            st = os.stat(path)
-            out[os.path.relpath(path, case)] = (st.st_size, st.st_mtime_ns)
-    return out
-
-
-def run_case(case):
-    """Runs the applications in order until one fails; returns (result, files it changed)."""
-    for app in APPLICATIONS:
-        before = snapshot(case)
-        result = casekit.run([app], cwd=case, check=False)
-        after = snapshot(case)
-        changed = sorted(k for k in after if before.get(k) != after[k])
-        if result.returncode != 0:
-            return app, result, changed
-    return app, result, changed
 
 
 def remove_entry(key):
@@ -85,7 +61,7 @@ def main():
 
     for label, file, setting, edit, pattern in errors:
         prepare(file, setting, edit)
-        app, result, changed = run_case(case)
+        app, result, changed = casekit.run_until_failure(case)
         lines = result.stderr.strip().splitlines()
         message = lines[-1] if lines else ""
         passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
@@ -96,7 +72,7 @@ def main():
 
     # Tm = 1100 K lies above T0 = 1010 K and T_s0 = 998 K: nothing can melt, which is legal.
     prepare(PROPS, ("Tm", "[0 0 0 1 0 0 0] 1100"), None)
-    app, result, _ = run_case(case)
+    app, result, _ = casekit.run_until_failure(case)
     warnings = [l for l in (result.stdout + result.stderr).splitlines() if "Warning" in l and "Tm" in l]
     located = [l for l in warnings if re.search(r"constant/thermophysicalProperties(:\d+)*: Tm: .*outside", l)]
     dirs = casekit.time_dirs(case)

@@ -16,30 +16,6 @@ import casekit  # noqa: E402
 SURFACE = "constant/surfaceProperties"
 PHYSICS = "constant/physicsProperties"
 PARTICLES = "system/particleDict"
-APPLICATIONS = ("spheruleParticles", "spherule")
-
-
-def snapshot(case):
-    """Every file under the case with its size and modification time."""
-    out = {}
-    for root, _, files in os.walk(case):
-        for f in files:
-            path = os.path.join(root, f)
-            st = os.stat(path)
-            out[os.path.relpath(path, case)] = (st.st_size, st.st_mtime_ns)
-    return out
-
-
-def run_case(case):
-    """Runs the applications in order until one fails; returns (app, result, files it changed)."""
-    for app in APPLICATIONS:
-        before = snapshot(case)
-        result = casekit.run([app], cwd=case, check=False)
-        after = snapshot(case)
-        changed = sorted(k for k in after if before.get(k) != after[k])
-        if result.returncode != 0:
-            return app, result, changed
-    return app, result, changed
 
 
 def main():
@@ -91,7 +67,7 @@ def main():
     ok = True
     for label, settings, edit, pattern in errors:
         prepare(settings, edit)
-        app, result, changed = run_case(case)
+        app, result, changed = casekit.run_until_failure(case)
         lines = result.stderr.strip().splitlines()
         message = lines[-1] if lines else ""
         passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
@@ -106,7 +82,7 @@ def main():
         ("raw s", [], (SURFACE, lambda t: re.sub(r"\nsigma\s[^\n]*", "\ns 0.2;", t))),
     ]:
         prepare(settings, edit)
-        app, result, _ = run_case(case)
+        app, result, _ = casekit.run_until_failure(case)
         dirs = casekit.time_dirs(case)
         last = dirs[-1] if dirs else "none"
         passed = result.returncode == 0 and last != "none" and abs(float(last) - end) < 1e-9 * end
