@@ -57,13 +57,7 @@ class Drop:
         return self.tau_mu / self.tau_rho
 
     def clean(self):
-        for d in casekit.time_dirs(self.path):
-            if d != "0":
-                shutil.rmtree(os.path.join(self.path, d))
-        for f in os.listdir(self.path):
-            if f.startswith("log.spherule") or f == "postProcessing" or f.endswith(".pvd"):
-                p = os.path.join(self.path, f)
-                shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
+        casekit.clear_results(self.path)
 
     def run(self, dt, steps):
         """`steps` steps of the fixed dt, the kinetic energy every step, the end state written."""

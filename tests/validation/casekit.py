@@ -84,6 +84,18 @@ def run_until_failure(case, applications=("spheruleParticles", "spherule")):
     return app, result, changed
 
 
+def clear_results(case):
+    """Removes what the solver wrote (time directories but 0, its log, postProcessing, the
+    .pvd series), so that the case can run again from its initial state."""
+    for d in time_dirs(case):
+        if d != "0":
+            shutil.rmtree(os.path.join(case, d))
+    for f in os.listdir(case):
+        if f.startswith("log.spherule") or f == "postProcessing" or f.endswith(".pvd"):
+            path = os.path.join(case, f)
+            shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)
+
+
 def run_allrun(case, check=True):
     """Runs the case's Allrun; on failure shows the end of every log."""
     result = run(["bash", "./Allrun"], cwd=case, check=False)

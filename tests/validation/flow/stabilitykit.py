@@ -59,13 +59,7 @@ class Case:
         return -16 * math.pi ** 2 * self.mu
 
     def clean(self):
-        for d in casekit.time_dirs(self.path):
-            if d != "0":
-                shutil.rmtree(os.path.join(self.path, d))
-        for f in os.listdir(self.path):
-            if f.startswith("log.spherule") or f == "postProcessing" or f.endswith(".pvd"):
-                p = os.path.join(self.path, f)
-                shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
+        casekit.clear_results(self.path)
 
     def run(self, steps, dt=None, write_every=None, adaptive=False, end_time=None):
         """Runs `steps` steps of the fixed dt (or, adaptive, to end_time with the default
