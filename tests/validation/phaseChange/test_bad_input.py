@@ -42,6 +42,11 @@ def main():
          r"^constant/physicsProperties:\d+(:\d+)?: phaseChange: .*heatTransfer on"),
         ("unknown model", PHYSICS, ("phaseChange.model", "enthalphy"), None,
          r"^constant/physicsProperties:\d+(:\d+)?: phaseChange\.model: .*\(did you mean enthalpy\?\)"),
+        ("latentSpreading with enthalpy", PHYSICS, ("phaseChange.latentSpreading", "kernel"), None,
+         r"^constant/physicsProperties:\d+(:\d+)?: phaseChange\.latentSpreading: applies to model effectiveCapacity only"),
+        ("unknown latentSpreading", PHYSICS, None,
+         lambda text: re.sub(r"\nphaseChange\s[^\n]*", "\nphaseChange { model effectiveCapacity; latentSpreading kernal; }", text),
+         r"^constant/physicsProperties:\d+(:\d+)?: phaseChange\.latentSpreading: .*\(did you mean kernel\?\)"),
     ]
     ok = True
 
