@@ -1,5 +1,7 @@
 #include "core/Error.hpp"
 
+#include <utility>
+
 namespace spherule {
 
 std::string SourceLocation::str() const
@@ -33,5 +35,10 @@ Error::Error(SourceLocation where, std::string entry, std::string message)
 }
 
 Error::Error(std::string message) : std::runtime_error(message), message_(std::move(message)) {}
+
+NumericalFailure::NumericalFailure(std::string message, std::vector<std::size_t> suspects)
+    : Error(std::move(message)), suspects_(std::move(suspects))
+{
+}
 
 }  // namespace spherule

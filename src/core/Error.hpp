@@ -1,8 +1,10 @@
 #pragma once
 // Errors carry where they happened (FILE:LINE[:COL] and the entry path) so that an
 // application can print the one format of CASES.md: `FILE:LINE[:COL]: ENTRY: message`.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace spherule {
 
@@ -30,6 +32,19 @@ private:
     SourceLocation where_;
     std::string entry_;
     std::string message_;
+};
+
+// A numerical failure of the run (a blow-up, a failed solve, a collapsed time step), not bad
+// input: the solver writes a failure snapshot before it stops (CASES.md "Output").
+// `suspects` are the particle indices the failing model blames while every value is still
+// finite (non-finite particles are found from the state itself).
+class NumericalFailure : public Error {
+public:
+    explicit NumericalFailure(std::string message, std::vector<std::size_t> suspects = {});
+    const std::vector<std::size_t>& suspects() const { return suspects_; }
+
+private:
+    std::vector<std::size_t> suspects_;
 };
 
 }  // namespace spherule

@@ -5,6 +5,7 @@ add_library(spherule_io
     DictionaryEditor.cpp
     PointTable.cpp
     VtkIO.cpp
+    FailureSnapshot.cpp
     DatWriter.cpp
     Time.cpp
     TimeControls.cpp

@@ -57,6 +57,13 @@ spherule_python_test(flowRigidFreeFallBall flow/test_rigid_free_fall.py validati
 spherule_python_test(flowSpinningGrainRigid flow/test_spinning_grain.py validation rigid 0 0.05 1 1e-10 1e-3 1e-3)
 spherule_python_test(flowSpinningGrainViscous flow/test_spinning_grain.py validation viscous 1e4 0.05 1 0.1 1e-3 1e-3)
 spherule_python_test(flowBadInput flow/test_bad_input.py validation)
+# A failing run writes failure/particles.vtu with the point field `offending` and keeps every
+# earlier output (CASES.md "Output"): a blow-up (non-finite values) and a failed solve (finite).
+spherule_python_test(flowFailureSnapshotBlowUp flow/test_failure_snapshot.py validation blowUp)
+spherule_python_test(flowFailureSnapshotSolveFailure flow/test_failure_snapshot.py validation solveFailure)
+# 1 and 2 OpenMP threads give the same positions, U and p to 1e-9 of their scale (the script
+# sets OMP_NUM_THREADS per run).
+spherule_python_test(flowThreadIndependence flow/test_thread_independence.py validation)
 # Phase change (VALIDATION.md H2; enthalpy energy balance).
 spherule_python_test(phaseStefanEffectiveCapacity phaseChange/test_stefan.py validation effectiveCapacity twoPhase)
 spherule_python_test(phaseStefanEffectiveCapacityOnePhase phaseChange/test_stefan.py validation effectiveCapacity onePhase)

@@ -7,6 +7,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
@@ -86,12 +87,12 @@ def run_until_failure(case, applications=("spheruleParticles", "spherule")):
 
 def clear_results(case):
     """Removes what the solver wrote (time directories but 0, its log, postProcessing, the
-    .pvd series), so that the case can run again from its initial state."""
+    .pvd series, a failure snapshot), so that the case can run again from its initial state."""
     for d in time_dirs(case):
         if d != "0":
             shutil.rmtree(os.path.join(case, d))
     for f in os.listdir(case):
-        if f.startswith("log.spherule") or f == "postProcessing" or f.endswith(".pvd"):
+        if f.startswith("log.spherule") or f in ("postProcessing", "failure") or f.endswith(".pvd"):
             path = os.path.join(case, f)
             shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)
 
@@ -147,3 +148,23 @@ def read_dat(path):
                 rows.append([float(v) for v in line.split()])
     data = np.array(rows)
     return {name: data[:, i] for i, name in enumerate(header)}
+
+
+class Checks:
+    """Named physics checks of one test: `check(ok, message)` prints ok/FAIL and records the
+    failure; `finish()` ends the test with PASS or exit 1."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, ok, message):
+        print(("ok   " if ok else "FAIL ") + message)
+        sys.stdout.flush()
+        if not ok:
+            self.failures.append(message)
+
+    def finish(self):
+        if self.failures:
+            print("FAIL: %d check(s)" % len(self.failures))
+            sys.exit(1)
+        print("PASS")

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Format.hpp"
+#include "io/FailureSnapshot.hpp"
 #include "kernels/LatticeSums.hpp"
 #include "physics/Modules.hpp"
 
@@ -121,6 +122,7 @@ void SolverLoop<Dim>::step()
 {
     Simulation<Dim>& s = *sim_;
     Stopwatch watch;
+    stepDeltaT_ = 0;
     if (moving_) s.updateNeighbours();
     timers_.neighbours += watch.seconds();
     watch.restart();
@@ -128,6 +130,7 @@ void SolverLoop<Dim>::step()
     for (auto& m : modules_) m->preStep(s);
     const TimeStepLimit limit = stabilityLimit();
     const double dt = time_->chooseDeltaT(limit.value, limit.name.empty() ? "none" : limit.name);
+    stepDeltaT_ = dt;
     if (time_->exceedsStabilityLimit())
         log_.warning("the fixed deltaT " + formatNumber(dt) + " exceeds the " + limit.name + " stability limit " +
                      formatNumber(limit.value));
@@ -148,6 +151,32 @@ void SolverLoop<Dim>::step()
     time_->advance();
     ++steps_;
     particleSteps_ += s.particles.size();
+}
+
+// A failed step (a blow-up, a failed solve, a collapsed time step): the state it left, part-way
+// through the step from time() with stepDeltaT_, goes to the failure snapshot (CASES.md
+// "Output"); the time directories and the .pvd keep only the good times written before.
+template <int Dim>
+Error SolverLoop<Dim>::failureWithSnapshot(const Error& failure) const
+{
+    const auto* numerical = dynamic_cast<const NumericalFailure*>(&failure);
+    PointTable table = sim_->particles.toTable();
+    table.fieldData = {{"time", time_->value()},
+                       {"timeIndex", static_cast<double>(time_->timeIndex() + 1)},
+                       {"deltaT", stepDeltaT_},
+                       {"spacing", sim_->dx},
+                       {"dimension", static_cast<double>(Dim)}};
+    const std::string file = (caseDir_ / failureSnapshotFile()).lexically_normal().string();
+    std::string note;
+    try {
+        const std::size_t n =
+            writeFailureSnapshot(std::move(table), caseDir_, numerical ? numerical->suspects() : std::vector<std::size_t>{});
+        note = "failure snapshot " + file + ": " + std::to_string(n) + " offending particle" + (n == 1 ? "" : "s") +
+               " (point field offending = 1)";
+    } catch (const Error& e) {
+        note = "no failure snapshot: " + std::string(e.what());
+    }
+    return Error(failure.where(), failure.entry(), failure.message() + "; " + note);
 }
 
 template <int Dim>
@@ -243,7 +272,11 @@ int SolverLoop<Dim>::run()
     executeFunctionObjects(false);
     log_.info("Starting time loop at time " + time_->timeName());
     while (time_->running()) {
-        step();
+        try {
+            step();
+        } catch (const Error& failure) {
+            throw failureWithSnapshot(failure);
+        }
         for (const std::string& message : time_->readIfModified(controlDictPath, [&] {
                  controlDict_ = readCaseDictionary(caseDir_, "system/controlDict");
                  TimeControls c = readTimeControls(controlDict_);

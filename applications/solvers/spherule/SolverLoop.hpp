@@ -25,6 +25,7 @@ private:
     void printSettings() const;
     TimeStepLimit stabilityLimit() const;
     void step();
+    Error failureWithSnapshot(const Error& failure) const;
     void write();
     void executeFunctionObjects(bool writeTime);
     void printProgress(const Stopwatch& wall) const;
@@ -40,6 +41,7 @@ private:
     std::unique_ptr<PvdSeries> series_;
     std::vector<std::filesystem::path> written_;
     bool moving_ = false;
+    double stepDeltaT_ = 0;  // the step being taken (0 until chosen): the failure snapshot's deltaT
     long long steps_ = 0;
     std::size_t particleSteps_ = 0;
     struct Timers {

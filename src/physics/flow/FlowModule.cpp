@@ -1,9 +1,11 @@
 #include "physics/flow/FlowModule.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/Format.hpp"
 
@@ -114,13 +116,66 @@ void FlowModule<Dim>::preStep(Simulation<Dim>& sim)
 }
 
 template <int Dim>
-TimeStepLimit FlowModule<Dim>::maxDeltaT(const Simulation<Dim>&) const
+TimeStepLimit FlowModule<Dim>::maxDeltaT(const Simulation<Dim>& sim) const
 {
     if (settings_.referenceDeltaT > 0 && limit_.value < 1e-12 * settings_.referenceDeltaT)
-        throw Error("flow: the time step collapsed: the " + limit_.name + " limit is " + formatNumber(limit_.value) +
-                    " s, below 1e-12 of maxDeltaT " + formatNumber(settings_.referenceDeltaT) + " s (|u|max " +
-                    formatNumber(maxSpeed_) + " m/s, |a|max " + formatNumber(maxAcceleration_) + " m/s^2); " + diagnosis(0));
+        throw NumericalFailure("flow: the time step collapsed: the " + limit_.name + " limit is " +
+                                   formatNumber(limit_.value) + " s, below 1e-12 of maxDeltaT " +
+                                   formatNumber(settings_.referenceDeltaT) + " s (|u|max " + formatNumber(maxSpeed_) +
+                                   " m/s, |a|max " + formatNumber(maxAcceleration_) + " m/s^2); " + diagnosis(0),
+                               suspects(sim, 0));
     return limit_;
+}
+
+// With a fixed dt (adjustTimeStep no) the step may exceed this step's limits; the landing
+// step of an adjustable one may exceed its bound by 1 part in 10^6 (Time::chooseDeltaT).
+template <int Dim>
+void FlowModule<Dim>::recordExceededLimits(double dt)
+{
+    auto record = [&](ExceededLimit& e, double limit) {
+        if (!(dt > limit * (1 + 1e-6))) return;
+        if (e.steps++ == 0) e = {steps_ + 1, 1, dt, limit};
+    };
+    record(exceededCfl_, cflDeltaT_);
+    record(exceededForce_, forceDeltaT_);
+    record(exceededViscous_, viscousDeltaT_);
+}
+
+// The particles a failure is blamed on while U is finite (the solver flags non-finite values
+// itself; CASES.md "Output"): those whose speed |u_a| or change |u_a - u_a^n| in this step
+// stands out, at least half the largest and 10 times the median (SPH blow-ups start at a few
+// particles); when no speed stands out so, the fastest particle, which sets the cfl limit.
+template <int Dim>
+std::vector<std::size_t> FlowModule<Dim>::suspects(const Simulation<Dim>& sim, double dt) const
+{
+    const auto& U = sim.particles[velocity_];
+    const std::size_t n = U.size();
+    if (n == 0) return {};
+    const bool changed = dt > 0 && oldVelocity_.size() == n;
+    std::vector<double> speed(n), change(n, 0.0);
+    // A NaN would break the ordering below: it counts as infinitely fast.
+    auto magnitude = [](const Vec<Dim>& v) {
+        const double m = v.norm();
+        return std::isnan(m) ? std::numeric_limits<double>::infinity() : m;
+    };
+    for (std::size_t a = 0; a < n; ++a) {
+        speed[a] = magnitude(U[a]);
+        if (changed) change[a] = magnitude(U[a] - oldVelocity_[a]);
+    }
+    // Half the largest and 10 times the median (the element of rank n/2).
+    auto threshold = [](std::vector<double> values) {
+        const double largest = *std::max_element(values.begin(), values.end());
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        return std::pair{largest, std::max(0.5 * largest, 10 * values[values.size() / 2])};
+    };
+    const auto [fastest, speedThreshold] = threshold(speed);
+    const auto [largestChange, changeThreshold] = threshold(change);
+    const double speedBound = std::min(speedThreshold, fastest);
+    std::vector<std::size_t> out;
+    for (std::size_t a = 0; a < n; ++a)
+        if ((fastest > 0 && speed[a] >= speedBound) || (largestChange > 0 && change[a] >= changeThreshold))
+            out.push_back(a);
+    return out;
 }
 
 template <int Dim>
@@ -132,6 +187,16 @@ std::string FlowModule<Dim>::diagnosis(double dt) const
       << ", force " << formatNumber(forceDeltaT_) << ", viscous " << formatNumber(viscousDeltaT_) << ")";
     if (pressure_.solves() > 0) o << "; last p solve: " << pressure_.lastReport().str();
     if (viscous_.solves() > 0) o << "; last U solve: " << viscous_.lastReport().str();
+    std::vector<std::pair<const ExceededLimit*, const char*>> exceeded;
+    for (const auto& [e, name] : {std::pair{&exceededCfl_, "cfl"}, std::pair{&exceededForce_, "force"},
+                                  std::pair{&exceededViscous_, "viscous"}})
+        if (e->steps > 0) exceeded.emplace_back(e, name);
+    std::stable_sort(exceeded.begin(), exceeded.end(),
+                     [](const auto& a, const auto& b) { return a.first->firstStep < b.first->firstStep; });
+    for (const auto& [e, name] : exceeded)
+        o << "; dt " << formatNumber(e->deltaT) << " s exceeded the " << name << " limit " << formatNumber(e->limit)
+          << " s from step " << e->firstStep << " of this run on (in " << e->steps << " step" << (e->steps == 1 ? "" : "s")
+          << ")";
     return o.str();
 }
 
@@ -142,13 +207,15 @@ void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
     try {
         viscous_.step(sim, U, dt);  // u** from u*: the forces are on the right-hand side (SPEC.md 6)
     } catch (const Error& e) {
-        throw Error("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
+        throw NumericalFailure("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt),
+                               suspects(sim, dt));
     }
 }
 
 template <int Dim>
 void FlowModule<Dim>::forces(Simulation<Dim>& sim, double dt)
 {
+    recordExceededLimits(dt);  // the first hook that sees this step's dt
     if (!settings_.gravity) return;
     Stopwatch watch;
     Vec<Dim> g;
@@ -166,8 +233,9 @@ void FlowModule<Dim>::checkFinite(const Simulation<Dim>& sim, double dt) const
     const auto& p = sim.particles[pressureField_];
     for (std::size_t a = 0; a < U.size(); ++a)
         if (!U[a].allFinite() || !std::isfinite(p[a]))
-            throw Error("flow: blow-up: " + std::string(!std::isfinite(p[a]) ? "p" : "U") + " of particle " +
-                        std::to_string(sim.particles.ids()[a]) + " is not finite; " + diagnosis(dt));
+            throw NumericalFailure("flow: blow-up: " + std::string(!std::isfinite(p[a]) ? "p" : "U") +
+                                   " of particle " + std::to_string(sim.particles.ids()[a]) + " is not finite; " +
+                                   diagnosis(dt));
 }
 
 template <int Dim>
@@ -187,7 +255,8 @@ void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
     try {
         pressure_.project(sim, U, p, dt, fixed_);
     } catch (const Error& e) {
-        throw Error("flow: the pressure solve failed: " + std::string(e.what()) + "; " + diagnosis(dt));
+        throw NumericalFailure("flow: the pressure solve failed: " + std::string(e.what()) + "; " + diagnosis(dt),
+                               suspects(sim, dt));
     }
     checkFinite(sim, dt);
     updateMotionLimits(U, dt);

@@ -14,7 +14,8 @@
 //               with `shifting on` plus the Fickian shift of Lind et al. 2012 (SPEC.md section 5)
 // Time step (SPEC.md section 9): C_cfl h/|u|max, C_f sqrt(h/|a|max) and, with explicit
 // viscosity, the Gershgorin limit. A non-finite U or p, a failed solve or a collapsing dt
-// stops the run with a diagnosis naming the binding limit and the last residuals.
+// stops the run (NumericalFailure) with a diagnosis naming the binding limit, the last
+// residuals and every limit a fixed dt exceeded; the solver writes the failure snapshot.
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,8 @@ private:
     void updateProperties(const Simulation<Dim>& sim);
     void updateLimits(const Simulation<Dim>& sim);
     std::string diagnosis(double dt) const;
+    void recordExceededLimits(double dt);
+    std::vector<std::size_t> suspects(const Simulation<Dim>& sim, double dt) const;
     void checkFinite(const Simulation<Dim>& sim, double dt) const;
     void computeShift(const Simulation<Dim>& sim, double dt);
     void updateMotionLimits(const std::vector<Vec<Dim>>& U, double dt);
@@ -87,6 +90,13 @@ private:
     double maxSpeed_ = 0, maxAcceleration_ = 0;
     double cflDeltaT_ = 0, forceDeltaT_ = 0, viscousDeltaT_ = 0;
     TimeStepLimit limit_;
+    // Each limit a step's dt went beyond (adjustTimeStep no). The diagnosis names them: by the
+    // blow-up the grown speeds make cfl the binding limit and would hide the one that failed.
+    struct ExceededLimit {
+        long long firstStep = 0, steps = 0;  // steps of this run, 1-based; 0: never exceeded
+        double deltaT = 0, limit = 0;        // at the first step
+    };
+    ExceededLimit exceededCfl_, exceededForce_, exceededViscous_;
     double gravityMagnitude_ = 0;
     long long steps_ = 0;
     double propertySeconds_ = 0, forceSeconds_ = 0, advectSeconds_ = 0, rigidSeconds_ = 0;

@@ -25,13 +25,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import casekit  # noqa: E402
 import flowkit  # noqa: E402
 
-failures = []
-
-
-def check(ok, message):
-    print(("ok   " if ok else "FAIL ") + message)
-    if not ok:
-        failures.append(message)
+check = casekit.Checks()
 
 
 def add_shape(case, select=None, control="timeStep"):
@@ -120,7 +114,4 @@ result = casekit.run(["spherule"], cwd=case, check=False)
 check(result.returncode == 1 and "select" in result.stderr and "controlDict" in result.stderr,
       "select liquid without a phase is an error naming the entry: %s" % result.stderr.strip()[:200])
 
-if failures:
-    print("FAIL: %d check(s)" % len(failures))
-    sys.exit(1)
-print("PASS")
+check.finish()

@@ -9,7 +9,8 @@ tutorials/flow/taylorGreen (periodic unit square, rho = U = L = 1, Re = 1/mu), q
         [Gershgorin, 2 Gershgorin]) for the largest stable dt; the Gershgorin limit must lie
         below it;
       - at 1.5x the bracket's unstable end the run must stop: non-zero exit, a blow-up
-        diagnosis on stderr that lists the viscous limit, the log warning that the fixed
+        diagnosis on stderr that names the viscous limit as exceeded from step 1 on (cfl binds
+        by then: the grown speeds), the log warning that the fixed
         deltaT exceeds the viscous stability limit, and every output written before the
         blow-up intact (finite fields, listed in the .pvd, finite .dat rows).
   implicit SPACING...         Re = 0.01, `viscosity implicit` (backward Euler): stable at 100x
@@ -21,6 +22,7 @@ tutorials/flow/taylorGreen (periodic unit square, rho = U = L = 1, Re = 1/mu), q
 """
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -29,14 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stabilitykit as sk  # noqa: E402
 from stabilitykit import casekit  # noqa: E402
 
-failures = []
-
-
-def check(ok, message):
-    print(("ok   " if ok else "FAIL ") + message)
-    sys.stdout.flush()
-    if not ok:
-        failures.append(message)
+check = casekit.Checks()
 
 
 def explicit(operator, spacing):
@@ -70,6 +65,13 @@ def explicit(operator, spacing):
     print("  diagnosis: " + message[:400])
     check(("blow-up" in message or "collapsed" in message) and "viscous" in message,
           "the diagnosis reports the blow-up and lists the viscous limit")
+    # By the blow-up the grown speeds make cfl the binding limit; the diagnosis must still name
+    # the limit the fixed dt exceeded from the first step on.
+    exceeded = re.search(r"dt (\S+) s exceeded the viscous limit (\S+) s from step 1 of this run on", message)
+    check(exceeded is not None and abs(float(exceeded.group(1)) / dt - 1) < 1e-3
+          and float(exceeded.group(2)) < float(exceeded.group(1)),
+          "the diagnosis names the viscous limit as exceeded from step 1 on (%s)"
+          % (exceeded.group(0) if exceeded else "not named"))
     check("exceeds the viscous stability limit" in log, "the log warns that the fixed deltaT exceeds the viscous "
           "stability limit")
     written = [d for d in casekit.time_dirs(case.path) if d != "0"]
@@ -139,7 +141,4 @@ elif mode == "lowRe":
     low_re([float(s) for s in sys.argv[2:]])
 else:
     sys.exit("unknown mode " + mode)
-if failures:
-    print("FAIL: %d check(s)" % len(failures))
-    sys.exit(1)
-print("PASS")
+check.finish()
