@@ -20,10 +20,8 @@ import csv
 import math
 import os
 import re
-import resource
 import shutil
 import sys
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "validation"))
@@ -106,25 +104,14 @@ def run_case(n_target, args, root):
     casekit.run(["spheruleDict", "system/controlDict", "-case", case, "-entry", "functions", "-set", "{}"],
                 cwd=case)
     casekit.run(["spheruleParticles", "-case", case], cwd=case)
-    env_threads = os.environ.get("OMP_NUM_THREADS")
-    os.environ["OMP_NUM_THREADS"] = "1"
-    os.environ["SPHERULE_CLOCK"] = "cpu"  # the solver's timers: process CPU time (see core/Log.hpp)
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    start = time.time()
-    result = casekit.run(["spherule", "-case", case], cwd=case)
-    total = time.time() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if env_threads is None:
-        del os.environ["OMP_NUM_THREADS"]
-    else:
-        os.environ["OMP_NUM_THREADS"] = env_threads
+    result, cpu, total = casekit.timed_serial_run(case)
     row = parse_summary(result.stdout)
     m = re.search(r"particles\s+=\s+(\d+)", result.stdout)
     particles = int(m.group(1)) if m else 0
     if particles == 0:
         # ParticleSet size from the particle-steps: particle-steps / steps.
         particles = int(round(row["particle_steps_per_s"] * row["wall_s"] / max(row["steps"], 1)))
-    row.update(N=particles, dx=dx, dt=dt, cpu_s=(after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime),
+    row.update(N=particles, dx=dx, dt=dt, cpu_s=cpu,
                run_wall_s=total)
     row["step_s"] = row["physics_s"] / row["steps"] + row["neighbours_s"] / row["steps"]
     with open(os.path.join(root, "log.drop%d" % n_target), "w") as fh:

@@ -168,3 +168,27 @@ class Checks:
             print("FAIL: %d check(s)" % len(self.failures))
             sys.exit(1)
         print("PASS")
+
+
+def timed_serial_run(case, application="spherule"):
+    """Runs the solver on one thread with its timers on the process CPU clock (the benches'
+    measure on a shared machine): (completed process, CPU seconds, wall seconds)."""
+    import resource
+    import time
+    saved = {k: os.environ.get(k) for k in ("OMP_NUM_THREADS", "SPHERULE_CLOCK")}
+    os.environ["OMP_NUM_THREADS"] = "1"
+    os.environ["SPHERULE_CLOCK"] = "cpu"  # the solver's own timers: process CPU time
+    try:
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        start = time.time()
+        result = run([application, "-case", case], cwd=case)
+        wall = time.time() - start
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+    return result, cpu, wall
