@@ -41,20 +41,17 @@ spherule_python_test(flowImplicitViscosityLargeDt flow/test_viscous_stability.py
 # shape function object: elliptical drop (aspect ratio against 1/a^2 of F1, semi-axes against
 # the particle files) and a 3D ball and cube at rest (CASES.md "Function objects").
 spherule_python_test(flowShape flow/test_shape.py validation 0.05)
-# F3 rotating disc: no test yet. With projection exact the angular momentum is kept to 5e-8
-# to t = 10, but the disc does not stay a disc: it spreads from hull area 3.08 to 38 (kinetic
-# energy 0.45 of its initial value), and with the paper's PPE it blows up at t ~ 4.1; a test
-# on angular momentum alone would pass a broken result. The spreading is the first-order
-# position drift of r += dt u in a rotation (the projection makes u tangent, the step leaves
-# the circle): hull area +0.122 / +0.040 / +0.020 by t = 2 at cfl 0.25 / 0.1 / 0.05 (exact
-# projection, gradient correction, R/dx = 20), before the lattice disorders.
+# F3 rotating disc to t = 10 (R/dx = 20): angular momentum within 0.1% with momentumConserving
+# (VALIDATION.md); kinetic energy within 5% guards against the spreading disc (0.45 of its start
+# by t = 10 without the density-invariance source). The laplacian operator must lose more.
+spherule_python_test(flowRotatingDisc flow/test_rotating_disc.py validation 0.05 10 1e-3 0.05)
 # F5 rigid solids (SPEC.md 7). Free fall with spin, fully solid: centroid within 1e-10 of
 # x0 + v0 t + g t^2/2 (trapezoidal; implicit: + g t dt/2), omega and pairwise distances within 1e-10.
 spherule_python_test(flowRigidFreeFallDisc flow/test_rigid_free_fall.py validation 2 0.05 0.5 0.5 1e-10 1e-10 1e-10)
 spherule_python_test(flowRigidFreeFallBall flow/test_rigid_free_fall.py validation 3 0.1 0.5 0.5 1e-10 1e-10 1e-10)
-# Spinning grain to t = 1 (R/dx = 20): core distances within 1e-10 (rigid) / 10% (viscous, 1e4 mu_l),
+# Spinning grain to t = 10 (rigid) / 1 (viscous), R/dx = 20: core distances within 1e-10 (rigid) / 10% (viscous, 1e4 mu_l),
 # angular momentum within 0.1%, core and ring angular velocities within 0.1% of each other.
-spherule_python_test(flowSpinningGrainRigid flow/test_spinning_grain.py validation rigid 0 0.05 1 1e-10 1e-3 1e-3)
+spherule_python_test(flowSpinningGrainRigid flow/test_spinning_grain.py validation rigid 0 0.05 10 1e-10 1e-3 1e-3)
 spherule_python_test(flowSpinningGrainViscous flow/test_spinning_grain.py validation viscous 1e4 0.05 1 0.1 1e-3 1e-3)
 spherule_python_test(flowBadInput flow/test_bad_input.py validation)
 # A failing run writes failure/particles.vtu with the point field `offending` and keeps every

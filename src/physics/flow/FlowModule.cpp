@@ -39,6 +39,9 @@ void FlowModule<Dim>::registerFields(Simulation<Dim>& sim)
 {
     velocity_ = sim.particles.addVector("U");
     pressureField_ = sim.particles.addScalar("p");
+    // The number density the density-invariance source holds each particle to (SPEC.md 5):
+    // written, so that a restart keeps it.
+    if (settings_.densityInvariance > 0) referenceShepard_ = sim.particles.addScalar("shepard0");
 }
 
 template <int Dim>
@@ -80,6 +83,10 @@ void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
         sim.log.warning("constant/transportProperties: solid.mu: solidMotion viscous with solid.mu " +
                         formatNumber(settings_.muSolid) + " Pa s, only " + formatNumber(settings_.muSolid / settings_.muLiquid, 3) +
                         " times liquid.mu: the solid will deform (SPEC.md section 7 recommends >= 1e3)");
+    if (referenceShepard_) {
+        auto& n0 = sim.particles[*referenceShepard_];
+        if (std::all_of(n0.begin(), n0.end(), [](double v) { return v == 0; })) n0 = sim.freeSurface.shepard();
+    }
     updateProperties(sim);
     viscous_.update(sim, mu_, fixed_);
     maxAcceleration_ = gravityMagnitude_;
@@ -402,7 +409,8 @@ void FlowModule<Dim>::describe(Log& log) const
       << viscousOperatorName(s.viscousOperator) << "; solidMotion " << solidMotionName(s.solidMotion)
       << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
       << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
-      << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; }\n";
+      << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; densityInvariance "
+      << formatNumber(s.densityInvariance) << "; artificialStress " << formatNumber(s.artificialStress) << "; }\n";
     o << "    solid              mu " << formatNumber(s.muSolid) << " Pa s";
     if (s.solidMotion == SolidMotion::rigid)
         o << "; rigid bodies (solid-solid neighbour components) with their particles' linear and angular "

@@ -17,6 +17,7 @@
 // stops the run (NumericalFailure) with a diagnosis naming the binding limit, the last
 // residuals and every limit a fixed dt exceeded; the solver writes the failure snapshot.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,7 @@ private:
 
     VectorField velocity_;
     ScalarField pressureField_;
+    std::optional<ScalarField> referenceShepard_;  // shepard0, with densityInvariance
     std::vector<Vec<Dim>> oldVelocity_;  // u^n (preStep): force limit, trapezoidal advection
     std::vector<Vec<Dim>> shift_;        // particle shifting displacement of this step
     std::vector<double> mu_;

@@ -33,7 +33,8 @@ namespace {
 void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
     o.checkKeywords(
-        {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection"});
+        {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection",
+         "densityInvariance", "artificialStress"});
     s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
                       ? ViscosityScheme::implicitEuler
                       : ViscosityScheme::explicitEuler;
@@ -48,6 +49,12 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
                       : Advection::trapezoidal;
     s.shifting = o.getSwitchOr("shifting", false);
     s.gradientCorrection = o.getSwitchOr("gradientCorrection", false);
+    s.densityInvariance = o.getScalarOr("densityInvariance", 0.0);
+    if (!(s.densityInvariance >= 0 && s.densityInvariance <= 1))
+        throw o.error("densityInvariance", "must lie in [0, 1] (the fraction of the density error removed per step)");
+    s.artificialStress = o.getScalarOr("artificialStress", 0.0);
+    if (!(s.artificialStress >= 0 && s.artificialStress <= 1))
+        throw o.error("artificialStress", "must lie in [0, 1] (Monaghan 2000 uses 0.2)");
     s.projection = o.getChoiceOr("projection", {"approximate", "exact"}, "approximate") == "exact"
                        ? ProjectionScheme::exact
                        : ProjectionScheme::approximate;

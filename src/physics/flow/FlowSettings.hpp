@@ -42,6 +42,10 @@ struct FlowSettings {
     Advection advection = Advection::implicit;
     ProjectionScheme projection = ProjectionScheme::approximate;
     bool gradientCorrection = false;  // kernel-gradient-corrected divergence in the PPE source
+    // PPE source relaxation towards the lattice number density, per step (0: off; SPEC.md 5).
+    double densityInvariance = 0;
+    // Repulsive pair stress where p < 0, as a fraction of |p| (0: off; Monaghan 2000).
+    double artificialStress = 0;
 
     double muSolid = 0, muLiquid = 0;  // Pa s
     ViscosityMean viscosityMean = ViscosityMean::harmonic;

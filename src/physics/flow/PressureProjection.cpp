@@ -49,6 +49,9 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     // SPEC.md section 2: div(u**)_a; section 3: d_a = (2/rho_a) gated deficiency.
     // With gradientCorrection: tr(sum_b V_b (u_b - u_a) grad W^T L_a) = sum_b V_b (u_b - u_a) . L_a^T grad W.
     if (settings_.gradientCorrection) computeCorrection(sim);
+    referenceShepard_ = nullptr;
+    if (settings_.densityInvariance > 0)
+        if (const auto field = sim.particles.findScalar("shepard0")) referenceShepard_ = &sim.particles[*field];
     double surfaceSum = 0, maxDivergence = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surfaceSum) reduction(max : maxDivergence)
     for (std::size_t a = 0; a < n; ++a) {
@@ -83,7 +86,7 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
             values[matrix_.pairSlot(q, 0, 0)] = (a == pinned || static_cast<std::size_t>(b) == pinned) ? 0.0 : w;
         }
         values[matrix_.diagonalSlot(a, 0, 0)] = diagonal;
-        rhs_[a] = -V[a] * divergence_[a] / dt;
+        rhs_[a] = -V[a] * (divergence_[a] - targetDivergence(sim, a, dt)) / dt;
         x_[a] = p[a];
     }
     if (closed_) {
@@ -122,15 +125,27 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     for (std::size_t a = 0; a < n; ++a) p[a] = x_[a] + shift;
 
     // u^{n+1} = u** - dt (grad p / rho)_a, symmetric gradient of the gauge pressure (paper eq. 5).
+    // artificialStress eps: Monaghan 2000, eq. 4.5 with n = 4: where p < 0 (a free rotating
+    // body is under tension everywhere) the symmetric gradient attracts pairs and the lattice
+    // clumps; the pair term m_b (R_a + R_b) (W_ab / W(dx))^4 grad_a W_ab, R_a = eps |p_a| / rho_a^2
+    // for p_a < 0, repels close pairs. Central and pairwise: momenta are conserved.
+    const double stress = settings_.artificialStress;
+    const double inverseWdx = stress > 0 ? 1.0 / sim.kernel.W(sim.dx) : 0.0;
     correction_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         Vec<Dim> g = Vec<Dim>::Zero();
         const double pa = p[a] / (rho[a] * rho[a]);
+        const double Ra = pa < 0 ? -stress * pa : 0.0;
         for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
             const int b = nl.neighbour[q];
-            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) +
-                         p[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
+            const double pb = p[b] / (rho[b] * rho[b]);
+            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) + pb * correctedGradient(b, nl.gradW[q]));
+            if (stress > 0) {
+                const double R = Ra + (pb < 0 ? -stress * pb : 0.0);
+                const double f = nl.W[q] * inverseWdx;
+                g += m[b] * R * (f * f) * (f * f) * nl.gradW[q];
+            }
         }
         correction_[a] = g;
     }
@@ -173,6 +188,7 @@ void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const st
     const auto& nl = sim.neighbours;
     const auto& m = sim.particles[sim.fields.mass];
     const auto& rho = sim.particles[sim.fields.density];
+    const auto& V = sim.volume;
     const std::size_t n = U.size();
     triplets_.clear();
     triplets_.reserve(static_cast<std::size_t>(Dim) * (nl.pairs() + n));
@@ -209,6 +225,8 @@ void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const st
         for (int d = 0; d < Dim; ++d)
             scaledVelocity_[static_cast<Eigen::Index>(a) * Dim + d] = std::sqrt(m[a]) * U[a][d] / dt;
     rhs_ = scaledGradient_.transpose() * scaledVelocity_;
+    if (settings_.densityInvariance > 0)
+        for (std::size_t a = 0; a < n; ++a) rhs_[static_cast<Eigen::Index>(a)] += V[a] * targetDivergence(sim, a, dt) / dt;
     if (pinned < n) rhs_[pin] = 0;
 }
 

@@ -62,6 +62,16 @@ private:
     {
         return settings_.gradientCorrection ? Vec<Dim>(kernelCorrection_[c].transpose() * gradW) : gradW;
     }
+    // The divergence the projection aims at instead of 0 (densityInvariance alpha > 0):
+    // alpha (n_a - n0_a) / (n0_a dt), n the Shepard sum sum_b V_b W_ab (a number density) and
+    // n0_a its value at the start (field shepard0), so that the drift of r += dt u (a spreading
+    // rotation, a restructuring drop) is pulled back instead of accumulating (SPEC.md section 5).
+    double targetDivergence(const Simulation<Dim>& sim, std::size_t a, double dt) const
+    {
+        if (!referenceShepard_) return 0.0;
+        const double n0 = (*referenceShepard_)[a];
+        return settings_.densityInvariance * (sim.freeSurface.shepard()[a] - n0) / (n0 * dt);
+    }
     void assembleExact(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U, double dt, std::size_t pinned);
 
     FlowSettings settings_;
@@ -75,6 +85,7 @@ private:
     Eigen::SparseMatrix<double, Eigen::RowMajor> scaledGradient_;
     SparseMatrix exactMatrix_;                         // G^T M G
     Eigen::VectorXd scaledVelocity_;                   // M^(1/2) u** / dt  // L_a = M_a^-1 (gradientCorrection on)
+    const std::vector<double>* referenceShepard_ = nullptr;  // set per project() with densityInvariance
     SolveReport report_;
     bool closed_ = false;
     std::size_t lastPinned_ = 0;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Bad solid-motion input (CASES.md flow row, SPEC.md 7) on tutorials/flow/spinningGrain at a
+"""Bad solid-motion and flow-option input (CASES.md flow row, SPEC.md 5, 7) on tutorials/flow/spinningGrain at a
 coarse spacing. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, exit status 1,
 nothing written by spherule: an unknown solidMotion name (the valid one suggested), and
 solidMotion viscous with solid.mu <= liquid.mu. Warning, not error: solidMotion viscous with
@@ -41,6 +41,10 @@ def main():
          r"^constant/transportProperties:\d+(:\d+)?: solid\.mu: solidMotion viscous needs solid\.mu above liquid\.mu"),
         ("viscous mu_s < mu_l", [(PHYSICS, "flow.solidMotion", "viscous"), (TRANSPORT, "solid.mu", "0.5")],
          r"^constant/transportProperties:\d+(:\d+)?: solid\.mu: solidMotion viscous needs solid\.mu above liquid\.mu"),
+        ("densityInvariance 2", [(PHYSICS, "flow.densityInvariance", "2")],
+         r"^constant/physicsProperties:\d+(:\d+)?: flow\.densityInvariance: must lie in \[0, 1\]"),
+        ("artificialStress -0.2", [(PHYSICS, "flow.artificialStress", "-0.2")],
+         r"^constant/physicsProperties:\d+(:\d+)?: flow\.artificialStress: must lie in \[0, 1\]"),
     ]
     for label, settings, pattern in errors:
         prepare(settings)
