@@ -16,6 +16,7 @@ struct DomainBox {
     Vec<Dim> min = Vec<Dim>::Zero();
     Vec<Dim> max = Vec<Dim>::Zero();
     std::array<bool, Dim> periodic{};  // per axis; min/max are the period where true
+    bool bounded = false;  // min/max given by constant/domain: a particle outside has escaped
     bool anyPeriodic() const;
     // r_a - r_b under the minimum-image convention on periodic axes.
     Vec<Dim> separation(const Vec<Dim>& a, const Vec<Dim>& b) const;

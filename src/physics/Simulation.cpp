@@ -64,6 +64,7 @@ DomainBox<Dim> makeDomainBox(const DomainSettings& settings, const std::vector<V
         }
         if (Dim == 2 && settings.periodic[2])
             throw Error(settings.where, "periodic", "axis z cannot be periodic in a 2D case");
+        box.bounded = true;
         return box;
     }
     box.min.setConstant(0);

@@ -58,6 +58,7 @@ spherule_python_test(flowBadInput flow/test_bad_input.py validation)
 # earlier output (CASES.md "Output"): a blow-up (non-finite values) and a failed solve (finite).
 spherule_python_test(flowFailureSnapshotBlowUp flow/test_failure_snapshot.py validation blowUp)
 spherule_python_test(flowFailureSnapshotSolveFailure flow/test_failure_snapshot.py validation solveFailure)
+spherule_python_test(flowFailureSnapshotEscape flow/test_failure_snapshot.py validation escape)
 # 1 and 2 OpenMP threads give the same positions, U and p to 1e-9 of their scale (the script
 # sets OMP_NUM_THREADS per run).
 spherule_python_test(flowThreadIndependence flow/test_thread_independence.py validation)

@@ -245,6 +245,32 @@ void FlowModule<Dim>::checkFinite(const Simulation<Dim>& sim, double dt) const
                                    diagnosis(dt));
 }
 
+// A particle outside the box of constant/domain on a non-periodic axis has escaped (a
+// blow-up flinging particles away, or a body leaving the region the case models).
+template <int Dim>
+void FlowModule<Dim>::checkEscaped(const Simulation<Dim>& sim, double dt) const
+{
+    const auto& domain = sim.domain;
+    if (!domain.bounded) return;
+    const auto& x = sim.particles.positions();
+    std::vector<std::size_t> escaped;
+    for (std::size_t a = 0; a < x.size(); ++a)
+        for (int d = 0; d < Dim; ++d)
+            if (!domain.periodic[d] && !(x[a][d] >= domain.min[d] && x[a][d] <= domain.max[d])) {
+                escaped.push_back(a);
+                break;
+            }
+    if (escaped.empty()) return;
+    const std::size_t a = escaped.front();
+    std::ostringstream where;
+    for (int d = 0; d < Dim; ++d) where << (d ? " " : "(") << formatNumber(x[a][d]);
+    where << ")";
+    throw NumericalFailure("flow: particle " + std::to_string(sim.particles.ids()[a]) + " escaped the domain box of "
+                               "constant/domain at " + where.str() + " (" + std::to_string(escaped.size()) +
+                               " particle" + (escaped.size() == 1 ? "" : "s") + " outside); " + diagnosis(dt),
+                           escaped);
+}
+
 template <int Dim>
 void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
 {
@@ -325,6 +351,7 @@ void FlowModule<Dim>::advect(Simulation<Dim>& sim, double dt)
                        settings_.advection == Advection::trapezoidal ? &oldVelocity_ : nullptr, dt, rigidLag_);
     else
         rigidLag_.clear();
+    checkEscaped(sim, dt);
     advectSeconds_ += watch.seconds();
 }
 

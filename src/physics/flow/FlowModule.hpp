@@ -64,6 +64,7 @@ private:
     void updateProperties(const Simulation<Dim>& sim);
     void updateLimits(const Simulation<Dim>& sim);
     std::string diagnosis(double dt) const;
+    void checkEscaped(const Simulation<Dim>& sim, double dt) const;
     void recordExceededLimits(double dt);
     std::vector<std::size_t> suspects(const Simulation<Dim>& sim, double dt) const;
     void checkFinite(const Simulation<Dim>& sim, double dt) const;

@@ -36,7 +36,7 @@ SNAPSHOT = os.path.join("failure", "particles.vtu")
 
 def read_snapshot(case):
     """(mesh, offending as a bool array) of the failure snapshot, or (None, None)."""
-    path = os.path.join(case.path, SNAPSHOT)
+    path = os.path.join(getattr(case, "path", case), SNAPSHOT)  # a stabilitykit.Case or a directory
     if not os.path.isfile(path):
         return None, None
     mesh = meshio.read(path)
@@ -155,11 +155,44 @@ def solve_failure():
           "0/ untouched, no time directory or .pvd written: changed %s" % " ".join(changed))
 
 
+def escape():
+    """A liquid disc (R = 1) falling at g = 10 out of the box |x|, |y| <= 1.5 of
+    constant/domain: it leaves through y = -1.5 at t ~ sqrt(2 * 0.5 / 10) = 0.32."""
+    case = casekit.copy_case("flow/rotatingDisc", name="escape")
+    casekit.set_entry(case, "system/particleDict", "spacing", "0.1")
+    casekit.set_entry(case, "system/controlDict", "endTime", "1")
+    casekit.set_entry(case, "system/controlDict", "writeInterval", "0.1")
+    casekit.set_entry(case, "constant/physicsProperties", "gravity", "on")
+    with open(os.path.join(case, "constant/g"), "w") as fh:
+        fh.write("FoamFile { version 2.0; format ascii; class dictionary; object g; }\n"
+                 "value [0 1 -2 0 0 0 0] (0 -10 0);\n")
+    with open(os.path.join(case, "constant/domain"), "w") as fh:
+        fh.write("FoamFile { version 2.0; format ascii; class dictionary; object domain; }\n"
+                 "min (-1.5 -1.5 0);\nmax (1.5 1.5 0);\n")
+    app, r, _ = casekit.run_until_failure(case)
+    message = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
+    print("  message: " + message[:240])
+    check(r.returncode != 0 and "escaped the domain box of constant/domain" in message,
+          "the falling disc leaving the box stops %s with 'escaped' (exit %d)" % (app, r.returncode))
+    mesh, offending = read_snapshot(case)
+    check(offending is not None, "%s written with `offending`" % SNAPSHOT)
+    if offending is None:
+        return
+    outside = (np.abs(mesh.points[:, :2]) > 1.5).any(axis=1)
+    check(outside.any() and np.array_equal(offending, outside),
+          "offending = 1 for exactly the %d particles outside the box (flagged %d)" % (outside.sum(), offending.sum()))
+    written = [d for d in casekit.time_dirs(case) if d != "0"]
+    check(len(written) >= 2 and all(float(d) < 0.4 for d in written),
+          "the times before the escape are kept: %s" % " ".join(written))
+
+
 mode = sys.argv[1]
 if mode == "blowUp":
     blow_up()
 elif mode == "solveFailure":
     solve_failure()
+elif mode == "escape":
+    escape()
 else:
     sys.exit("unknown mode " + mode)
 check.finish()
