@@ -99,3 +99,22 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # (0.1 tau_rho) the two runs take ~17000 steps: far beyond 60 s.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
+# S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
+# H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 6 = 11 mu R/sigma): within 10 degrees of
+# 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75. Disabled, not loosened: measured 102.9 / 68.6 /
+# 43.2 degrees, and no equilibrium -- the angle falls through the requested one and keeps falling
+# (sRatio 0.75: 62.8 at t = 3, 43.2 at t = 6, 35.8 at t = 8). The fixed wall does not hold the
+# liquid: liquid particles pass between the wall particles (10 / 36 / 54 of 196 below the wall
+# line at t = 6, some out through its underside), since fixed solids have no no-penetration
+# condition. ~54 s wall on one core.
+spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.py validation)
+set_tests_properties(surfaceSessileDroplet PROPERTIES DISABLED TRUE)
+# S2 oscillating drop, 2D, n = 2, R/dx = 20, Oh = 0.05 (tutorial surfaceTension/oscillatingDroplet,
+# started round with u = U0 (x, -y)/R): period within 5% of 2 pi sqrt(rho R^3/(6 sigma)), damping
+# within 15% of 4 nu/R^2. Disabled, not loosened: period 0.791 s against 2.576 s (-69%; the 1.5x
+# S1 sigma would give 2.10 s, -18%), damping 0.321 1/s against 0.199 (+61%). Not capillary: the
+# period falls with dx at fixed R (1.160 / 0.791 / 0.668 s at R/dx = 10 / 20 / 30, omega^2 ~
+# 12 sigma/(rho H R^2)), the shear stiffness of the pair-force lattice; at U0 = 0.6 (D ~ 0.24) the
+# drop yields and creeps back without oscillating (the S3 creep). ~3100 steps, ~33 s on one core.
+spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
+set_tests_properties(surfaceOscillatingDroplet PROPERTIES DISABLED TRUE)
