@@ -27,8 +27,11 @@ spherule_python_test(restartHeat restart/test_restart.py validation heatTransfer
 # 1/a within 1%, convex-hull area drift within 0.5%.
 spherule_python_test(flowEllipticalDrop flow/test_elliptical_drop.py validation 0.025 0.01 0.005)
 # F2 Taylor-Green, Re = 100: decay-rate error <= 2%, L_inf velocity error at t = 2 <= 5% of U.
-# The suite runs 50^2 particles; VALIDATION.md names 100^2 (not yet confirmed: a bench run).
+# The suite runs 50^2 particles (measured 100^2 below).
 spherule_python_test(flowTaylorGreen flow/test_taylor_green.py validation 0.02 0.02 0.05)
+# The same at VALIDATION.md's 100^2 (label long: ./Alltest -long). Measured: rate error 0.90%,
+# L_inf 0.0043 U, 412 s wall on the loaded 2-core machine.
+spherule_python_test(flowTaylorGreen100 flow/test_taylor_green.py long 0.01 0.02 0.05)
 # F2 low-Re variant: Re = 1, implicit at 10x the explicit (Gershgorin) limit, decay rate within
 # 2% at 100^2 (backward Euler: b dt = 0.029 there; 50^2 gives 5.3%, the check that it falls).
 spherule_python_test(flowTaylorGreenLowRe flow/test_viscous_stability.py validation lowRe 0.02 0.01)
