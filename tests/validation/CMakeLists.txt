@@ -103,13 +103,12 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
-# H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 6 = 11 mu R/sigma): within 10 degrees of
-# 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75. Disabled, not loosened: measured 102.9 / 68.6 /
-# 43.2 degrees, and no equilibrium -- the angle falls through the requested one and keeps falling
-# (sRatio 0.75: 62.8 at t = 3, 43.2 at t = 6, 35.8 at t = 8). The fixed wall does not hold the
-# liquid: liquid particles pass between the wall particles (10 / 36 / 54 of 196 below the wall
-# line at t = 6, some out through its underside), since fixed solids have no no-penetration
-# condition. ~54 s wall on one core.
+# H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 6 = 11 mu R/sigma, densityInvariance 0.1):
+# within 10 degrees of 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75. Disabled, not loosened:
+# measured 116.1 / 99.2 / 72.3 degrees; sRatio 0.75 is settled (72.3 / 71.8 / 72.2 / 71.9 at
+# t = 6 / 9 / 12 / 15), 2.3 degrees beyond the tolerance. Without densityInvariance the liquid
+# passes between the fixed wall particles (10 / 36 / 54 of 196 below the wall line) and the angle
+# falls through the requested one (102.9 / 68.6 / 43.2 at t = 6). ~55 s wall on one core.
 spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.py validation)
 set_tests_properties(surfaceSessileDroplet PROPERTIES DISABLED TRUE)
 # S2 oscillating drop, 2D, n = 2, R/dx = 20, Oh = 0.05 (tutorial surfaceTension/oscillatingDroplet,
