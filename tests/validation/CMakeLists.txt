@@ -99,7 +99,10 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # 0.5 tau_rho (0.00864 s) gamma/(sigma_requested/(mu R)) = 0.247 (after a fast transient the
 # aspect ratio creeps: 1.043 -> 1.037 from t = 2 to 10), at 1.0 tau_rho the drop goes unstable
 # (|u|max 4.9, ratio 2.29); not the S1 excess (1.5x would be faster). At the default limit
-# (0.1 tau_rho) the two runs take ~17000 steps: far beyond 60 s.
+# (0.1 tau_rho) the two runs take ~17000 steps: far beyond 60 s. With hByDx 2 (H = 6 dx) and the
+# default (Morris capillary) dt 0.00315 s the ratio is 1.042, but at half that dt 0.605: gamma
+# changes by 42% with dt, so the relaxation there is time-step noise unlocking the lattice, not
+# converged capillary flow (5.6 min for the two runs).
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,

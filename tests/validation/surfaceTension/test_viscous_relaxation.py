@@ -3,7 +3,8 @@ tension together. Tutorial surfaceTension/viscousRelaxation: a disc stretched al
 union of two discs, R/dx = 20 volume-equivalent), Oh = mu/sqrt(rho sigma R) = 10, no gravity.
 The n = 2 deformation, a_1/a_2 - 1 of the shape function object, decays as exp(-gamma t)
 with gamma = sigma/(mu R) (derived), sigma the requested one. Two fixed-dt runs: the
-default capillaryViscous limit (SPEC.md 8) that the log prints, and half of it. Thresholds: gamma within 10% of sigma/(mu R); halving dt changes gamma by <= 2%.
+default surface-tension limit (capillary or capillaryViscous, SPEC.md 8, whichever the log marks
+as binding), and half of it. Thresholds: gamma within 10% of sigma/(mu R); halving dt changes gamma by <= 2%.
 
 Usage: test_viscous_relaxation.py [GAMMA_TOL DT_TOL]"""
 import os
@@ -39,21 +40,21 @@ def relaxation(name, dt=None, end_time=None):
     return case, gamma, reference
 
 
-# The default limit (capillaryViscous, SPEC.md 8) from the resolved settings of one step.
+# The default surface-tension limit (SPEC.md 8) from the resolved settings of one step.
 probe, _, _ = relaxation("probe", end_time=1e-3)
 with open(os.path.join(probe, "log.spherule")) as fh:
-    m = re.search(r"capillaryViscous dt= ([0-9.eE+-]+) s .*the surface-tension limit", fh.read())
+    m = re.search(r"\n    (capillary|capillaryViscous) dt\s*= ([0-9.eE+-]+) s .*the surface-tension limit", fh.read())
 if not m:
-    raise SystemExit("FAIL: the capillaryViscous limit is not the surface-tension limit of the case")
-dt = float(m.group(1))
+    raise SystemExit("FAIL: the log marks no surface-tension limit")
+limit_name, dt = m.group(1), float(m.group(2))
 _, gamma, reference = relaxation("defaultDt", dt)
 _, gamma_half, _ = relaxation("halfDt", 0.5 * dt)
 steps = round(10 / dt)
 
 ratio = gamma / reference
 change = abs(gamma_half / gamma - 1)
-print("S3 viscous relaxation, R/dx = 20, Oh = 10: gamma %.5g 1/s (fixed dt %.4g s, the default limit, %d steps), "
-      "sigma_requested/(mu R) %.5g 1/s: ratio %.4f (tolerance %g)" % (gamma, dt, steps, reference, ratio, gamma_tol))
+print("S3 viscous relaxation, R/dx = 20, Oh = 10: gamma %.5g 1/s (fixed dt %.4g s, the default %s limit, %d steps), "
+      "sigma_requested/(mu R) %.5g 1/s: ratio %.4f (tolerance %g)" % (gamma, dt, limit_name, steps, reference, ratio, gamma_tol))
 print("half dt %.4g s: gamma %.5g 1/s, change %.2f%% (tolerance %g%%)" % (0.5 * dt, gamma_half, 100 * change, 100 * dt_tol))
 failed = []
 if abs(ratio - 1) > gamma_tol:
