@@ -85,6 +85,20 @@ def run_until_failure(case, applications=("spheruleParticles", "spherule")):
     return app, result, changed
 
 
+def expect_located_error(case, label, pattern, applications=("spheruleParticles", "spherule")):
+    """Runs the applications until one fails and checks the bad-input contract: exit status 1,
+    a last stderr line matching `pattern` (the located `FILE:LINE: ENTRY: message`), and no file
+    written, changed or removed. Prints one line; returns whether it held."""
+    app, result, changed = run_until_failure(case, applications)
+    lines = result.stderr.strip().splitlines()
+    message = lines[-1] if lines else ""
+    passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
+    print("%-18s %-17s exit %d  %s%s  %s" % (label, app, result.returncode, message,
+                                             "  wrote " + " ".join(changed) if changed else "",
+                                             "ok" if passed else "FAIL"))
+    return passed
+
+
 def clear_results(case):
     """Removes what the solver wrote (time directories but 0, its log, postProcessing, the
     .pvd series, a failure snapshot), so that the case can run again from its initial state."""

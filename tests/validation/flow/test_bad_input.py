@@ -48,15 +48,7 @@ def main():
     ]
     for label, settings, pattern in errors:
         prepare(settings)
-        before = sorted(os.listdir(case))
-        result = casekit.run(["spherule"], cwd=case, check=False)
-        wrote = sorted(set(os.listdir(case)) - set(before) - {"log.spherule"})
-        lines = result.stderr.strip().splitlines()
-        message = lines[-1] if lines else ""
-        passed = result.returncode == 1 and re.search(pattern, message) is not None and not wrote
-        ok &= passed
-        print("%-20s exit %d  %s%s  %s" % (label, result.returncode, message,
-                                          "  wrote " + " ".join(wrote) if wrote else "", "ok" if passed else "FAIL"))
+        ok &= casekit.expect_located_error(case, label, pattern, ("spherule",))
 
     prepare([(PHYSICS, "flow.solidMotion", "viscous"), (TRANSPORT, "solid.mu", "10")])
     result = casekit.run(["spherule"], cwd=case, check=False)

@@ -66,14 +66,7 @@ def main():
 
     for label, file, setting, edit, pattern in errors:
         prepare(file, setting, edit)
-        app, result, changed = casekit.run_until_failure(case)
-        lines = result.stderr.strip().splitlines()
-        message = lines[-1] if lines else ""
-        passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
-        ok &= passed
-        print("%-18s %-17s exit %d  %s%s  %s" % (label, app, result.returncode, message,
-                                                 "  wrote " + " ".join(changed) if changed else "",
-                                                 "ok" if passed else "FAIL"))
+        ok &= casekit.expect_located_error(case, label, pattern)
 
     # Tm = 1100 K lies above T0 = 1010 K and T_s0 = 998 K: nothing can melt, which is legal.
     prepare(PROPS, ("Tm", "[0 0 0 1 0 0 0] 1100"), None)

@@ -67,14 +67,7 @@ def main():
     ok = True
     for label, settings, edit, pattern in errors:
         prepare(settings, edit)
-        app, result, changed = casekit.run_until_failure(case)
-        lines = result.stderr.strip().splitlines()
-        message = lines[-1] if lines else ""
-        passed = result.returncode == 1 and re.search(pattern, message) is not None and not changed
-        ok &= passed
-        print("%-18s %-17s exit %d  %s%s  %s" % (label, app, result.returncode, message,
-                                                 "  wrote " + " ".join(changed) if changed else "",
-                                                 "ok" if passed else "FAIL"))
+        ok &= casekit.expect_located_error(case, label, pattern)
 
     # Valid: a contact angle and the raw pair strength instead of sigma.
     for label, settings, edit in [
