@@ -111,7 +111,7 @@ def run_point(root, model, spacing, limit, multiple):
     if result.returncode == 0:
         model_ref = stefan.Stefan(case)
         t, f = stefan.series(case)[-1]
-        s, front_err, profile_err = stefan.measure(case, casekit.meshio.read(f), t, model_ref)
+        s, front_err, profile_err = stefan.measure(case, casekit.read_vtu(f), t, model_ref)
         row.update(front=s, front_exact=model_ref.front(t), front_error=front_err, profile_error=profile_err,
                    energy_error=energy_error(case))
     shutil.rmtree(case, ignore_errors=True)

@@ -12,6 +12,7 @@ endfunction()
 spherule_python_test(badInput badInput/test_bad_input.py badInput)
 spherule_python_test(restartBasic restart/test_restart.py validation basic/blockAndDisc 0.5 1)
 spherule_python_test(runControl runControl/test_run_control.py validation)
+spherule_python_test(vtuReader io/test_vtu_reader.py validation)
 
 # Heat conduction (VALIDATION.md H1, H3; energy balance; input errors).
 spherule_python_test(heatSquare heat/test_square.py validation)

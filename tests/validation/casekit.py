@@ -11,10 +11,11 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-import meshio
 import numpy as np
 
 PROJECT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(PROJECT, "etc", "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 
 
 def build_dir():
@@ -141,9 +142,14 @@ def time_dirs(case):
     return [d for _, d in sorted(dirs)]
 
 
+def read_vtu(path):
+    """meshio mesh of a .vtu file (etc/python/spheruleVtu.py)."""
+    return spheruleVtu.read(path)
+
+
 def read(case, time_name):
     """meshio mesh of <case>/<time_name>/particles.vtu."""
-    return meshio.read(os.path.join(case, time_name, "particles.vtu"))
+    return read_vtu(os.path.join(case, time_name, "particles.vtu"))
 
 
 def field_data(mesh, name):

@@ -21,7 +21,6 @@ import os
 import re
 import sys
 
-import meshio
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -39,7 +38,7 @@ def read_snapshot(case):
     path = os.path.join(getattr(case, "path", case), SNAPSHOT)  # a stabilitykit.Case or a directory
     if not os.path.isfile(path):
         return None, None
-    mesh = meshio.read(path)
+    mesh = casekit.read_vtu(path)
     offending = mesh.point_data.get("offending")
     return mesh, (None if offending is None else np.asarray(offending).ravel() == 1)
 

@@ -43,7 +43,7 @@ def main():
     model = stefan.Stefan(case)
     assert model.dT <= 0.05 * (model.Tw - model.Tm) + 1e-12
     t, f = stefan.series(case)[-1]
-    s, front_err, profile_err = stefan.measure(case, casekit.meshio.read(f), t, model)
+    s, front_err, profile_err = stefan.measure(case, casekit.read_vtu(f), t, model)
     layer = model.front(t) / model.dx
     ok = front_err <= FRONT_TOLERANCE and profile_err <= PROFILE_TOLERANCE and layer >= MIN_LAYER_PARTICLES
     print("%s %s: lambda %.6f (St_l %.4g, St_s %.4g), t %.4g: front %.5f m vs %.5f m, error %.3f%% (<= %.0f%%); "

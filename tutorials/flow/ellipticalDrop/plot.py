@@ -8,7 +8,9 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
@@ -41,7 +43,7 @@ for d in os.listdir(case):
 times.sort()
 t, ax, ay = [], [], []
 for value, name in times:
-    ex, ey = semi_axes(meshio.read(os.path.join(case, name, "particles.vtu")).points[:, :2])
+    ex, ey = semi_axes(spheruleVtu.read(os.path.join(case, name, "particles.vtu")).points[:, :2])
     t.append(value); ax.append(ex); ay.append(ey)
 t = np.array(t); ax = np.array(ax) / ax[0]; ay = np.array(ay) / ay[0]
 te, ae = exact(max(t[-1], 0.0076))

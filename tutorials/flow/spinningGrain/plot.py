@@ -9,7 +9,9 @@ import xml.etree.ElementTree as ET
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 
@@ -23,7 +25,7 @@ case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.
 pvd = os.path.join(case, os.path.basename(os.path.normpath(case)) + ".pvd")
 t, core, ring, L = [], [], [], []
 for d in sorted(ET.parse(pvd).getroot().iter("DataSet"), key=lambda e: float(e.get("timestep"))):
-    mesh = meshio.read(os.path.join(case, d.get("file")))
+    mesh = spheruleVtu.read(os.path.join(case, d.get("file")))
     x, u = mesh.points[:, :2], mesh.point_data["U"][:, :2]
     m, phase = mesh.point_data["m"].ravel(), mesh.point_data["phase"].ravel()
     c = (m[:, None] * x).sum(axis=0) / m.sum()

@@ -4,6 +4,7 @@ boundary one spacing outside the outermost particle centres (L_eff = N dx + dx, 
 Writes centreTemperature.png and prints the relative L2 error of theta at each written time.
 Run from the case directory with /usr/bin/python3 (meshio, numpy, matplotlib)."""
 import os
+import sys
 import subprocess
 import xml.etree.ElementTree as ET
 
@@ -11,7 +12,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 
@@ -41,7 +44,7 @@ def main():
     rho = float(entry("constant/transportProperties", "solid.rho"))
     alpha = k / (rho * C)
     steps = series(case)
-    first = meshio.read(steps[0][1])
+    first = spheruleVtu.read(steps[0][1])
     dx = float(np.ravel(first.field_data["spacing"])[0])
     dim = int(round(float(np.ravel(first.field_data["dimension"])[0])))
     x0 = first.points[:, :dim]
@@ -57,7 +60,7 @@ def main():
     times, fo, computed, exact = [], [], [], []
     print("%10s %8s %10s %10s %10s" % ("time", "Fo", "theta_c", "exact_c", "relL2"))
     for t, file in steps:
-        mesh = meshio.read(file)
+        mesh = spheruleVtu.read(file)
         theta = (mesh.point_data["T"] - T0) / (Ti - T0)
         f = alpha * t / length**2  # Fo per axis
         ref = np.ones(len(theta))

@@ -5,6 +5,7 @@ Prints tau fitted to the mean temperature; writes centreTemperature.png.
 Run from the case directory with /usr/bin/python3 (meshio, numpy, matplotlib)."""
 import math
 import os
+import sys
 import subprocess
 import xml.etree.ElementTree as ET
 
@@ -12,7 +13,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 
@@ -33,7 +36,7 @@ def main():
     C = float(entry("constant/thermophysicalProperties", "solid.C"))
     rho = float(entry("constant/transportProperties", "solid.rho"))
     steps = series(".")
-    first = meshio.read(steps[0][1])
+    first = spheruleVtu.read(steps[0][1])
     dx = float(np.ravel(first.field_data["spacing"])[0])
     dim = int(round(float(np.ravel(first.field_data["dimension"])[0])))
     n = len(first.points)
@@ -48,7 +51,7 @@ def main():
 
     t, centreTheta, meanTheta = [], [], []
     for time, file in steps:
-        mesh = meshio.read(file)
+        mesh = spheruleVtu.read(file)
         T = mesh.point_data["T"]
         t.append(time)
         centreTheta.append((T[centre] - T0) / (Ti - T0))

@@ -99,13 +99,15 @@ def midline_fronts(points, T, dx, Tm):
 
 def measure(case):
     """(t, mean front, spread of the four fronts, slab front) at each written time t > 0."""
-    import meshio
+    sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+    import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
     slab = Slab(case)
     rows, side = [], None
     for t, f in series(case):
         if t <= 0:
             continue
-        mesh = meshio.read(f)
+        mesh = spheruleVtu.read(f)
         fronts, side = midline_fronts(mesh.points, mesh.point_data["T"], slab.dx, slab.Tm)
         rows.append((t, fronts.mean(), fronts.max() - fronts.min(), slab.front(t)))
     return slab, np.array(rows), side

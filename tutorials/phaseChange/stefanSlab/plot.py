@@ -107,13 +107,15 @@ def measure(case, mesh, t, model):
 
 
 def main(case="."):
-    import meshio
+    sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+    import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
     model = Stefan(case)
     rows = []
     for t, f in series(case):
         if t <= 0:
             continue
-        mesh = meshio.read(f)
+        mesh = spheruleVtu.read(f)
         s, err, prof = measure(case, mesh, t, model)
         rows.append((t, s, model.front(t), err, prof))
     rows = np.array(rows)

@@ -15,7 +15,9 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
@@ -30,7 +32,7 @@ def deformation(case):
     times.sort()
     t, D = [], []
     for value, name in times:
-        mesh = meshio.read(os.path.join(case, name, "particles.vtu"))
+        mesh = spheruleVtu.read(os.path.join(case, name, "particles.vtu"))
         x = mesh.points[:, :2] - mesh.points[:, :2].mean(axis=0)  # equal volumes: plain means
         mxx, myy = np.mean(x[:, 0] ** 2), np.mean(x[:, 1] ** 2)
         t.append(value)

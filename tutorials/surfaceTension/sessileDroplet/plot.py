@@ -13,7 +13,9 @@ import os
 import re
 import sys
 
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 SHEPARD_THRESHOLD = 0.9  # SPEC.md section 3
@@ -54,10 +56,10 @@ def contact_angle(case, name=None):
     times = output_times(case)
     # The wall is what lies below y = 0 at t = 0 (particleDict); it is fixed, and the
     # particle order is kept, so the same indices are the wall at every time.
-    first = meshio.read(os.path.join(case, times[0][1], "particles.vtu"))
+    first = spheruleVtu.read(os.path.join(case, times[0][1], "particles.vtu"))
     solid = first.points[:, 1] < 0
     time, name = times[-1] if name is None else next(t for t in times if t[1] == name)
-    mesh = meshio.read(os.path.join(case, name, "particles.vtu"))
+    mesh = spheruleVtu.read(os.path.join(case, name, "particles.vtu"))
     pts = mesh.points[:, :2]
     volume = np.asarray(mesh.point_data["m"]).ravel() / np.asarray(mesh.point_data["rho"]).ravel()
     h = np.asarray(mesh.point_data["h"]).ravel()

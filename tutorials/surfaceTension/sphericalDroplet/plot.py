@@ -11,7 +11,9 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
@@ -23,7 +25,7 @@ dim = int(re.search(r"\n  dimension\s+([23])", log).group(1))
 
 times = sorted((float(d), d) for d in os.listdir(case)
                if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")))
-mesh = meshio.read(os.path.join(case, times[-1][1], "particles.vtu"))
+mesh = spheruleVtu.read(os.path.join(case, times[-1][1], "particles.vtu"))
 x = mesh.points[:, :dim] - mesh.points[:, :dim].mean(axis=0)
 n = len(x)
 R = math.sqrt(n * dx ** 2 / math.pi) if dim == 2 else (3 * n * dx ** 3 / (4 * math.pi)) ** (1.0 / 3)

@@ -12,7 +12,9 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import meshio
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 import numpy as np
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
@@ -28,12 +30,12 @@ for d in os.listdir(case):
 times.sort()
 t, aspect = [], []
 for value, name in times:
-    mesh = meshio.read(os.path.join(case, name, "particles.vtu"))
+    mesh = spheruleVtu.read(os.path.join(case, name, "particles.vtu"))
     x = mesh.points[:, :2] - mesh.points[:, :2].mean(axis=0)
     R = math.sqrt(len(x) * dx * dx / math.pi)
     t.append(value)
     aspect.append(np.linalg.norm(x, axis=1).max() / R)
-last = meshio.read(os.path.join(case, times[-1][1], "particles.vtu"))
+last = spheruleVtu.read(os.path.join(case, times[-1][1], "particles.vtu"))
 x = last.points[:, :2] - last.points[:, :2].mean(axis=0)
 R = math.sqrt(len(x) * dx * dx / math.pi)
 inner = np.linalg.norm(x, axis=1) < 0.5 * R
