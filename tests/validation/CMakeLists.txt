@@ -90,6 +90,9 @@ spherule_python_test(phaseBadInput phaseChange/test_bad_input.py validation)
 # (outer-ring particles 32 -> 60 at R/dx 10, 48 -> 112 at R/dx 20) while the pair energy rises,
 # and the fitted slope drifts with time (1.14 / 1.37 / 1.52 / 1.20 sigma at t = 0.5 / 1 / 2 / 10;
 # R/dx 30 still drifts at t = 16). Not a calibration constant. 3D also takes 79 s CPU (budget 60 s).
+# Now (tapered profile, incremental pressure, same h): R^2 0.9908, offset +1.5% of 7.06 sigma/H,
+# sigma 0.650 of the requested; densityInvariance 0.1 / 0.5 give 0.502 / 0.799: the 1/R slope is
+# 1% of the cohesion offset across the drops, so a density change of 0.5% between drops moves it.
 spherule_python_test(surfaceLaplace2D surfaceTension/test_laplace.py validation 2 2)
 set_tests_properties(surfaceLaplace2D PROPERTIES DISABLED TRUE)
 spherule_python_test(surfaceLaplace3D surfaceTension/test_laplace.py validation 3 0.5)
@@ -103,7 +106,10 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # (0.1 tau_rho) the two runs take ~17000 steps: far beyond 60 s. With hByDx 2 (H = 6 dx) and the
 # default (Morris capillary) dt 0.00315 s the ratio is 1.042, but at half that dt 0.605: gamma
 # changes by 42% with dt, so the relaxation there is time-step noise unlocking the lattice, not
-# converged capillary flow (5.6 min for the two runs).
+# converged capillary flow (5.6 min for the two runs). Now (tutorial: tapered profile, h = 2 dx,
+# laplacian viscous operator, incremental pressure): ratio 0.804, halving dt changes gamma by 1.70%
+# (ok). The decay slows as the disc rounds: rate 0.96 / 0.89 / 0.81 / 0.73 / 0.65 of sigma/(mu R)
+# over t = 0-2 / 2-4 / 4-6 / 6-8 / 8-10. With momentumConserving viscosity 0.56 (t < 3). 13 min.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
@@ -122,5 +128,8 @@ set_tests_properties(surfaceSessileDroplet PROPERTIES DISABLED TRUE)
 # period falls with dx at fixed R (1.160 / 0.791 / 0.668 s at R/dx = 10 / 20 / 30, omega^2 ~
 # 12 sigma/(rho H R^2)), the shear stiffness of the pair-force lattice; at U0 = 0.6 (D ~ 0.24) the
 # drop yields and creeps back without oscillating (the S3 creep). ~3100 steps, ~33 s on one core.
+# That stiffness is the kink of the paper's profile at the cutoff (SPEC.md 8). Now (tutorial:
+# tapered profile, h = 2 dx, incremental pressure): period 1.27 times the theory, damping 1.07;
+# S1's settled drops show the same effective sigma (0.65 of the requested, above).
 spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
 set_tests_properties(surfaceOscillatingDroplet PROPERTIES DISABLED TRUE)

@@ -223,6 +223,8 @@ template <int Dim>
 void FlowModule<Dim>::forces(Simulation<Dim>& sim, double dt)
 {
     recordExceededLimits(dt);  // the first hook that sees this step's dt
+    if (settings_.incrementalPressure)
+        pressure_.subtractPressureGradient(sim, sim.particles[velocity_], sim.particles[pressureField_], dt, fixed_);
     if (!settings_.gravity) return;
     Stopwatch watch;
     Vec<Dim> g;
@@ -437,7 +439,8 @@ void FlowModule<Dim>::describe(Log& log) const
       << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
       << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
       << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; densityInvariance "
-      << formatNumber(s.densityInvariance) << "; artificialStress " << formatNumber(s.artificialStress) << "; }\n";
+      << formatNumber(s.densityInvariance) << "; artificialStress " << formatNumber(s.artificialStress)
+      << "; incrementalPressure " << (s.incrementalPressure ? "on" : "off") << "; }\n";
     o << "    solid              mu " << formatNumber(s.muSolid) << " Pa s";
     if (s.solidMotion == SolidMotion::rigid)
         o << "; rigid bodies (solid-solid neighbour components) with their particles' linear and angular "

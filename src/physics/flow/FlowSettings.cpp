@@ -34,7 +34,7 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
     o.checkKeywords(
         {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection",
-         "densityInvariance", "artificialStress"});
+         "densityInvariance", "artificialStress", "incrementalPressure"});
     s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
                       ? ViscosityScheme::implicitEuler
                       : ViscosityScheme::explicitEuler;
@@ -55,6 +55,17 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
     s.artificialStress = o.getScalarOr("artificialStress", 0.0);
     if (!(s.artificialStress >= 0 && s.artificialStress <= 1))
         throw o.error("artificialStress", "must lie in [0, 1] (Monaghan 2000 uses 0.2)");
+    // The density-invariance source is a per-step position correction: carried in p^n into the
+    // next step it would be applied again and again, an integrating spring that freezes the
+    // particles (S4: the drop no longer spreads, 139 / 138 / 136 degrees for 120 / 90 / 60).
+    if (o.found("incrementalPressure")) {
+        s.incrementalPressure = o.getSwitch("incrementalPressure");
+        if (s.incrementalPressure && s.densityInvariance > 0)
+            throw o.error("incrementalPressure", "cannot be combined with densityInvariance > 0 (the increment would "
+                                                 "carry its position correction from step to step): set one of them off");
+    } else if (s.densityInvariance > 0) {
+        s.incrementalPressure = false;
+    }
     s.projection = o.getChoiceOr("projection", {"approximate", "exact"}, "approximate") == "exact"
                        ? ProjectionScheme::exact
                        : ProjectionScheme::approximate;
@@ -129,6 +140,11 @@ FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const Physic
 {
     FlowSettings s;
     s.physicsWhere = physics.where;
+    // The cohesion pressure of the pairwise force (~7 sigma/H) is large against the capillary
+    // pressures that move the liquid: carried into the viscous solve as part of u*, its
+    // gradient is smeared by the implicit operator and leaks into the projected flow (SPEC.md
+    // 5: halving dt changed the S3 relaxation rate by 41% without it, by 1.7% with it).
+    s.incrementalPressure = physics.surfaceTension.on;
     if (physics.flow.options) readFlowOptions(*physics.flow.options, s);
     readViscosities(caseDir, s);
     s.gravity = physics.gravity.on;

@@ -46,6 +46,10 @@ struct FlowSettings {
     double densityInvariance = 0;
     // Repulsive pair stress where p < 0, as a fraction of |p| (0: off; Monaghan 2000).
     double artificialStress = 0;
+    // Incremental pressure correction: u* carries -dt grad p^n / rho into the viscous solve and
+    // the projection solves for the increment (default: on with surface tension unless
+    // densityInvariance > 0, which it cannot be combined with; SPEC.md 5).
+    bool incrementalPressure = false;
 
     double muSolid = 0, muLiquid = 0;  // Pa s
     ViscosityMean viscosityMean = ViscosityMean::harmonic;

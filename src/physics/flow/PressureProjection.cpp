@@ -33,6 +33,30 @@ std::size_t PressureProjection<Dim>::referenceParticle(const Simulation<Dim>& si
 }
 
 template <int Dim>
+void PressureProjection<Dim>::subtractPressureGradient(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U,
+                                                       const std::vector<double>& p, double dt,
+                                                       const std::vector<char>& fixed)
+{
+    Stopwatch watch;
+    const auto& nl = sim.neighbours;
+    const auto& m = sim.particles[sim.fields.mass];
+    const auto& rho = sim.particles[sim.fields.density];
+    if (settings_.gradientCorrection) computeCorrection(sim);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < U.size(); ++a) {
+        if (fixed[a]) continue;
+        Vec<Dim> g = Vec<Dim>::Zero();
+        const double pa = p[a] / (rho[a] * rho[a]);
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
+            const int b = nl.neighbour[q];
+            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) + p[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
+        }
+        U[a] -= dt * g;
+    }
+    correctSeconds_ += watch.seconds();
+}
+
+template <int Dim>
 void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p,
                                       double dt, const std::vector<char>& fixed)
 {
@@ -87,7 +111,7 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         }
         values[matrix_.diagonalSlot(a, 0, 0)] = diagonal;
         rhs_[a] = -V[a] * (divergence_[a] - targetDivergence(sim, a, dt)) / dt;
-        x_[a] = p[a];
+        x_[a] = settings_.incrementalPressure ? 0.0 : p[a];
     }
     if (closed_) {
         // Project the right-hand side onto the range of the singular matrix (orthogonal to
@@ -113,18 +137,27 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     double shift = 0;
     // The exact projection's p is defined by G p itself (G of a constant is not zero on a
     // disordered lattice): any shift would undo the projection.
+    // The gauge acts on the whole pressure: with incrementalPressure, p^n + increment.
+    const bool incremental = settings_.incrementalPressure;
     if (closed_ && settings_.projection == ProjectionScheme::approximate) {
         if (settings_.pRef) {
-            shift = settings_.pRef->value - x_[pinned];
+            shift = settings_.pRef->value - x_[pinned] - (incremental ? p[pinned] : 0.0);
         } else {
             // Background pressure: the smallest pressure is zero, so every pair of the
             // symmetric gradient repels (a negative p_a + p_b attracts: tensile instability).
-            shift = -x_.minCoeff();
+            double smallest = std::numeric_limits<double>::infinity();
+            for (std::size_t a = 0; a < n; ++a) smallest = std::min(smallest, x_[a] + (incremental ? p[a] : 0.0));
+            shift = -smallest;
         }
     }
-    for (std::size_t a = 0; a < n; ++a) p[a] = x_[a] + shift;
+    increment_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+        increment_[a] = x_[a] + shift;
+        p[a] = incremental ? p[a] + increment_[a] : increment_[a];
+    }
 
-    // u^{n+1} = u** - dt (grad p / rho)_a, symmetric gradient of the gauge pressure (paper eq. 5).
+    // u^{n+1} = u** - dt (grad p / rho)_a, symmetric gradient of the gauge pressure (paper eq. 5);
+    // with incrementalPressure of the increment (u** already carries -dt grad p^n / rho).
     // artificialStress eps: Monaghan 2000, eq. 4.5 with n = 4: where p < 0 (a free rotating
     // body is under tension everywhere) the symmetric gradient attracts pairs and the lattice
     // clumps; the pair term m_b (R_a + R_b) (W_ab / W(dx))^4 grad_a W_ab, R_a = eps |p_a| / rho_a^2
@@ -137,10 +170,12 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         Vec<Dim> g = Vec<Dim>::Zero();
         const double pa = p[a] / (rho[a] * rho[a]);
         const double Ra = pa < 0 ? -stress * pa : 0.0;
+        const double ia = increment_[a] / (rho[a] * rho[a]);
         for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
             const int b = nl.neighbour[q];
             const double pb = p[b] / (rho[b] * rho[b]);
-            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) + pb * correctedGradient(b, nl.gradW[q]));
+            const double ib = increment_[b] / (rho[b] * rho[b]);
+            g += m[b] * (ia * correctedGradient(a, nl.gradW[q]) + ib * correctedGradient(b, nl.gradW[q]));
             if (stress > 0) {
                 const double R = Ra + (pb < 0 ? -stress * pb : 0.0);
                 const double f = nl.W[q] * inverseWdx;

@@ -36,8 +36,13 @@ class PressureProjection {
 public:
     explicit PressureProjection(const FlowSettings& settings);
 
-    // Solves the PPE for p (warm start from p's content) and corrects U in place.
-    // Fixed particles keep U = 0.
+    // incrementalPressure: U -= dt (grad p / rho)_a of the last step's p (the symmetric
+    // gradient of the correction), ahead of the viscous solve. Fixed particles are skipped.
+    void subtractPressureGradient(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<double>& p,
+                                  double dt, const std::vector<char>& fixed);
+
+    // Solves the PPE for p (warm start from p's content), or with incrementalPressure for the
+    // increment of p (from 0), and corrects U in place. Fixed particles keep U = 0.
     void project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p, double dt,
                  const std::vector<char>& fixed);
 
@@ -80,6 +85,7 @@ private:
     std::vector<double> divergence_, surface_;
     Eigen::VectorXd rhs_, x_;
     std::vector<Vec<Dim>> correction_;
+    std::vector<double> increment_;  // the pressure the correction step takes the gradient of
     std::vector<Matrix> kernelCorrection_;
     std::vector<Eigen::Triplet<double>> triplets_;     // exact projection: M^(1/2) G
     Eigen::SparseMatrix<double, Eigen::RowMajor> scaledGradient_;

@@ -8,6 +8,45 @@
 
 namespace spherule {
 
+namespace {
+double profileShape(PairProfile profile, double x)
+{
+    const double c = std::cos(1.5 * std::numbers::pi * x);
+    const double t = 1 - x * x;
+    return profile == PairProfile::cosine ? c : c * t * t;
+}
+
+// int_0^1 f(x) x^k dx by composite Simpson on 2000 panels (f is smooth on [0, 1]).
+double profileMoment(PairProfile profile, int k)
+{
+    const int panels = 2000;
+    const double step = 1.0 / panels;
+    double sum = 0;
+    for (int i = 0; i <= panels; ++i) {
+        const double x = i * step;
+        const double weight = (i == 0 || i == panels) ? 1 : (i % 2 ? 4 : 2);
+        sum += weight * profileShape(profile, x) * std::pow(x, k);
+    }
+    return sum * step / 3;
+}
+}  // namespace
+
+PairProfileConstants pairProfileConstants(PairProfile profile, int dimension)
+{
+    const double pi = std::numbers::pi;
+    if (dimension == 3) {
+        const double sigma = -pi / 8 * profileMoment(profile, 4);
+        return {sigma, -2 * pi / 3 * profileMoment(profile, 3) / sigma};
+    }
+    const double sigma = -profileMoment(profile, 3) / 3;
+    return {sigma, -pi / 2 * profileMoment(profile, 2) / sigma};
+}
+
+const char* pairProfileName(PairProfile profile)
+{
+    return profile == PairProfile::cosine ? "cosine" : "taperedCosine";
+}
+
 double SurfaceProperties::liquidSolidRatio() const
 {
     if (sRatio) return *sRatio;
@@ -18,9 +57,13 @@ double SurfaceProperties::liquidSolidRatio() const
 SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double kernelSupport)
 {
     const Dictionary dict = readCaseDictionary(caseDir, "constant/surfaceProperties");
-    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff"});
+    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff", "profile"});
     SurfaceProperties p;
     p.where = dict.where();
+    p.profileGiven = dict.found("profile");
+    p.profile = dict.getChoiceOr("profile", {"taperedCosine", "cosine"}, "taperedCosine") == "cosine"
+                    ? PairProfile::cosine
+                    : PairProfile::taperedCosine;
 
     if (dict.found("sigma") && dict.found("s"))
         throw dict.error("s", "give either sigma (N/m, calibrated) or the raw pair strength s, not both");
@@ -62,15 +105,11 @@ SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, do
     return p;
 }
 
-double sigmaPerPairStrength(int dimension, double dx, double cutoff)
+double sigmaPerPairStrength(PairProfile profile, int dimension, double dx, double cutoff)
 {
     // SPEC.md section 8 (derived: the Kirkwood-Buff integral of the pair force across a plane).
-    if (dimension == 3) {
-        const double n = 1.0 / (dx * dx * dx);
-        return 0.04236 * n * n * std::pow(cutoff, 5);
-    }
-    const double n = 1.0 / (dx * dx);
-    return 0.04757 * n * n * std::pow(cutoff, 4);
+    const double n = std::pow(dx, -dimension);
+    return pairProfileConstants(profile, dimension).sigmaPerStrength * n * n * std::pow(cutoff, dimension + 2);
 }
 
 }  // namespace spherule

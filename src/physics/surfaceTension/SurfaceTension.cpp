@@ -15,8 +15,6 @@ namespace {
 constexpr int solidPhase = 0;
 constexpr int liquidPhase = 1;
 
-// The cohesion offset of the interior pressure (SPEC.md section 8, derived), per sigma/H.
-constexpr double cohesionOffsetBySigmaPerH(int dim) { return dim == 3 ? 7.06 : 6.38; }
 }  // namespace
 
 template <int Dim>
@@ -35,7 +33,8 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
 
     cutoff_ = properties_.cutoff ? *properties_.cutoff : sim.kernel.support();
     // SPEC.md section 8: sigma = C_d s n^2 H^(d+2) at the initial number density n = dx^-d.
-    const double sigmaPerS = sigmaPerPairStrength(Dim, sim.dx, cutoff_);
+    const double sigmaPerS = sigmaPerPairStrength(properties_.profile, Dim, sim.dx, cutoff_);
+    constants_ = pairProfileConstants(properties_.profile, Dim);
     sLiquid_ = properties_.sigma ? *properties_.sigma / sigmaPerS : *properties_.s;
     sigma_ = sLiquid_ * sigmaPerS;
     const double sLiquidSolid = properties_.liquidSolidRatio() * sLiquid_;
@@ -91,6 +90,8 @@ void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
     const std::size_t n = U.size();
     const double H = cutoff_;
     const double wave = 1.5 * std::numbers::pi / H;  // cos(3 pi r / (2 H))
+    const double inverseH2 = 1.0 / (H * H);
+    const bool tapered = properties_.profile == PairProfile::taperedCosine;
     const bool fixedSolids = fixedSolids_;
     const auto strength = strength_;
 #pragma omp parallel for schedule(static)
@@ -102,8 +103,9 @@ void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
             const double r = nl.r[q];
             if (r > H || !(r > 0)) continue;  // coincident particles have no direction
             const int pb = phase[nl.neighbour[q]] == liquidPhase ? liquidPhase : solidPhase;
-            // SPEC.md section 8 (paper eq. 7, erratum 1: repulsive core).
-            F += (strength[pa][pb] * std::cos(wave * r) / r) * nl.rab[q];
+            // SPEC.md section 8 (paper eq. 7, erratum 1: repulsive core); tapered: times (1 - r^2/H^2)^2.
+            const double taper = tapered ? (1 - r * r * inverseH2) * (1 - r * r * inverseH2) : 1.0;
+            F += (strength[pa][pb] * std::cos(wave * r) * taper / r) * nl.rab[q];
         }
         U[a] += (dt / m[a]) * F;  // u* = u^n + dt F_a / m_a (SPEC.md section 5, step 1)
     }
@@ -128,11 +130,15 @@ void SurfaceTension<Dim>::describe(Log& log) const
         std::acos(std::clamp(2 * strength_[liquidPhase][solidPhase] / sLiquid_ - 1, -1.0, 1.0)) * 180 / std::numbers::pi;
     const double Oh = muLiquid_ / std::sqrt(rhoLiquid_ * sigma_ * h_);
     std::ostringstream o;
-    o << "  surfaceTension       pairwise force F_a = sum_b s_ab cos(3 pi r/(2 H)) r_ab/r, r <= H (SPEC.md 8)\n";
+    o << "  surfaceTension       pairwise force F_a = sum_b s_ab f(r/H) r_ab/r, r <= H (SPEC.md 8)\n";
+    o << "    profile          " << (p.profileGiven ? "  " : "= ") << pairProfileName(p.profile)
+      << (p.profile == PairProfile::cosine ? " (f = cos(3 pi x/2), paper eq. 7)"
+                                           : " (f = cos(3 pi x/2) (1 - x^2)^2: smooth at the cutoff)")
+      << '\n';
     o << "    sigma            " << (p.sigma ? "  " : "= ") << formatNumber(sigma_) << " N/m"
       << (p.sigma ? "" : " (from the raw s and the calibration)") << '\n';
     o << "    s (s_ll)         " << (p.s ? "  " : "= ") << formatNumber(sLiquid_) << (Dim == 3 ? " N" : " N/m")
-      << (p.sigma ? " (sigma = " + std::string(Dim == 3 ? "0.04236 s n^2 H^5" : "0.04757 s n^2 H^4") +
+      << (p.sigma ? " (sigma = " + formatNumber(constants_.sigmaPerStrength, 4) + " s n^2 H^" + std::to_string(Dim + 2) +
                         ", n = dx^-" + std::to_string(Dim) + ")"
                   : std::string())
       << '\n';
@@ -156,8 +162,8 @@ void SurfaceTension<Dim>::describe(Log& log) const
     else
         o << "    capillaryViscous   not a limit: explicit viscosity\n";
     o << "    Oh at h          = " << formatNumber(Oh, 4) << " (mu/sqrt(rho sigma h) = tau_mu/tau_rho, liquid)\n";
-    o << "    cohesion offset  = " << formatNumber(cohesionOffsetBySigmaPerH(Dim) * sigma_ / cutoff_) << " Pa (predicted "
-      << formatNumber(cohesionOffsetBySigmaPerH(Dim)) << " sigma/H, added to the Laplace pressure)\n";
+    o << "    cohesion offset  = " << formatNumber(constants_.offsetBySigmaPerH * sigma_ / cutoff_) << " Pa (predicted "
+      << formatNumber(constants_.offsetBySigmaPerH, 4) << " sigma/H, added to the Laplace pressure)\n";
     log.stream() << o.str();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Surface tension and wetting by pairwise forces (paper eq. 6-7 with the sign erratum fixed;
 // SPEC.md section 8):
-//   F_a = sum_b s_ab cos(3 pi r / (2 H)) r_ab / r  for r <= H,
+//   F_a = sum_b s_ab f(r / H) r_ab / r  for r <= H,  f(x) = cos(3 pi x / 2) [(1 - x^2)^2 tapered],
 // repulsive for r < H/3, attractive for H/3 < r < H, with s_ab = s_ll, s_ls or s_ss by the
 // phases of the pair. In the `forces` hook, u* += dt F_a / m_a on every particle that moves
 // (liquid, and solids unless solidMotion fixed), before the viscous step, so that implicit
@@ -42,6 +42,7 @@ public:
 
 private:
     SurfaceProperties properties_;
+    PairProfileConstants constants_{};
     double cutoff_ = 0;   // H
     double h_ = 0;        // kernel smoothing length
     double sigma_ = 0;

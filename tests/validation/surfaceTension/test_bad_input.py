@@ -59,6 +59,11 @@ def main():
          located + r"sigam: unknown keyword \(did you mean sigma\?\)"),
         ("cutoff too large", [(SURFACE, "cutoff", "[0 1 0 0 0 0 0] %.12g" % (10 * dx))], None,
          located + r"cutoff: exceeds the kernel support radius"),
+        ("unknown profile", [(SURFACE, "profile", "gaussian")], None,
+         located + r"profile: .*gaussian.*(taperedCosine|cosine)"),
+        ("incremental pressure with density invariance",
+         [(PHYSICS, "flow.densityInvariance", "0.1"), (PHYSICS, "flow.incrementalPressure", "on")], None,
+         r"^constant/physicsProperties:\d+(:\d+)?: flow.incrementalPressure: cannot be combined with densityInvariance"),
         ("flow off", [(PHYSICS, "flow", "off")], None,
          r"^constant/physicsProperties:\d+(:\d+)?: surfaceTension: surface tension needs flow on"),
         ("no liquid", [(PARTICLES, "regions.drop.phase", "solid"), (PHYSICS, "flow.solidMotion", "fixed")], None,
@@ -72,6 +77,7 @@ def main():
     # Valid: a contact angle and the raw pair strength instead of sigma.
     for label, settings, edit in [
         ("contact angle 60", [(SURFACE, "contactAngle", "60")], None),
+        ("paper profile", [(SURFACE, "profile", "cosine")], None),
         ("raw s", [], (SURFACE, lambda t: re.sub(r"\nsigma\s[^\n]*", "\ns 0.2;", t))),
     ]:
         prepare(settings, edit)

@@ -5,8 +5,9 @@
 R/dx = 10, 15, 20, 30 (2D) or 6, 8, 10, 12 (3D) at one spacing, so that the cutoff H and the
 pair strength s are the same for every drop. R is the volume-equivalent radius of the
 particles (CASES.md). Thresholds: fit R^2 >= 0.99; measured sigma (b in 2D, b/2 in 3D) within
-10% of the requested sigma; offset a within 15% of the predicted cohesion offset 6.38 sigma/H
-(2D) / 7.06 sigma/H (3D). Reports the spurious-current capillary number max|u| mu/sigma.
+10% of the requested sigma; offset a within 15% of the predicted cohesion offset c sigma/H, c
+of the case's pair-force profile as the solver logs it (tapered: 7.06 in 2D, 8.04 in 3D;
+cosine: 6.38, 7.06). Reports the spurious-current capillary number max|u| mu/sigma.
 
 Usage: test_laplace.py DIM [END_TIME]   (tutorial surfaceTension/sphericalDroplet)."""
 import math
@@ -22,7 +23,6 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import casekit  # noqa: E402
 
 RATIOS = {2: (10, 15, 20, 30), 3: (6, 8, 10, 12)}
-OFFSET = {2: 6.38, 3: 7.06}   # cohesion offset per sigma/H (SPEC.md section 8)
 LAPLACE = {2: 1.0, 3: 2.0}    # dp = a + LAPLACE sigma / R
 
 
@@ -54,6 +54,7 @@ def run_drop(dim, ratio, end_time, root):
     sigma = scalar(casekit.get_entry(case, "constant/surfaceProperties", "sigma"))
     mu = scalar(casekit.get_entry(case, "constant/transportProperties", "liquid.mu"))
     H = logged(case, r"cutoff \(H\)\s+=?\s*([0-9.eE+-]+) m")
+    offset = logged(case, r"cohesion offset\s+=\s*\S+ Pa \(predicted ([0-9.eE+-]+) sigma/H")
     times = casekit.time_dirs(case)
     first, last = casekit.read(case, times[0]), casekit.read(case, times[-1])
     if abs(casekit.field_data(last, "time") - end) > 1e-9 * end:
@@ -66,7 +67,7 @@ def run_drop(dim, ratio, end_time, root):
     U = np.asarray(last.point_data["U"])[:, :dim]
     inner = r < 0.5 * R
     return dict(R=R, dp=float(p[inner].mean()), inner=int(inner.sum()), n=n,
-                ca=float(np.linalg.norm(U, axis=1).max() * mu / sigma), sigma=sigma, H=H, dx=dx)
+                ca=float(np.linalg.norm(U, axis=1).max() * mu / sigma), sigma=sigma, H=H, dx=dx, offset=offset)
 
 
 def main():
@@ -87,14 +88,14 @@ def main():
     fit = a + b * inv
     r2 = 1 - ((dp - fit) ** 2).sum() / ((dp - dp.mean()) ** 2).sum()
     measured = b / LAPLACE[dim]
-    predicted = OFFSET[dim] * sigma / H
+    predicted = drops[0]["offset"] * sigma / H
     ca = max(d["ca"] for d in drops)
     sigma_error = measured / sigma - 1
     offset_error = a / predicted - 1
     print("fit dp = a + b/R: a %.6g  b %.6g  R^2 %.6f" % (a, b, r2))
     print("sigma measured %.6g requested %.6g: error %+.2f%% (threshold 10%%)" % (measured, sigma, 100 * sigma_error))
     print("offset a %.6g predicted %.4g sigma/H = %.6g: error %+.2f%% (threshold 15%%)"
-          % (a, OFFSET[dim], predicted, 100 * offset_error))
+          % (a, drops[0]["offset"], predicted, 100 * offset_error))
     print("spurious currents: max|u| mu/sigma = %.3g" % ca)
     if os.environ.get("SPHERULE_KEEP_CASES") is None:
         shutil.rmtree(root, ignore_errors=True)

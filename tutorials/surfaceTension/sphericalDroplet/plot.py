@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Spherical droplet at rest: pressure against distance from the centroid at the last written
-time, with the reference dp = 7.06 sigma/H + 2 sigma/R in 3D (6.38 sigma/H + sigma/R in 2D),
-the cohesion offset of the pairwise force plus the Laplace pressure (SPEC.md section 8);
+time, with the reference dp = c sigma/H + 2 sigma/R in 3D (c sigma/H + sigma/R in 2D), the
+cohesion offset of the pairwise force (c from the log: 8.04 in 3D and 7.06 in 2D for the
+tapered profile, 7.06 and 6.38 for the cosine) plus the Laplace pressure (SPEC.md section 8);
 writes sphericalDroplet.png. R is the volume-equivalent radius of the particles."""
 import math
 import os
@@ -31,7 +32,8 @@ n = len(x)
 R = math.sqrt(n * dx ** 2 / math.pi) if dim == 2 else (3 * n * dx ** 3 / (4 * math.pi)) ** (1.0 / 3)
 r = np.linalg.norm(x, axis=1)
 p = np.asarray(mesh.point_data["p"]).ravel()
-offset = (6.38 if dim == 2 else 7.06) * sigma / H
+# The offset per sigma/H of the case's pair-force profile, as the solver logs it.
+offset = float(re.search(r"cohesion offset\s+=\s*\S+ Pa \(predicted ([0-9.eE+-]+) sigma/H", log).group(1)) * sigma / H
 reference = offset + (1 if dim == 2 else 2) * sigma / R
 inner = r < 0.5 * R
 dp = float(p[inner].mean())

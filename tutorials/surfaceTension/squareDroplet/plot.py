@@ -2,8 +2,8 @@
 """Square droplet: the largest distance of a particle from the centroid over the
 volume-equivalent radius R against time, which falls from sqrt(pi/2) = 1.25 (square) to
 1 + dx/(2R) (disc) as the square rounds, and the final mean pressure of the inner half of the drop
-against the reference dp = 6.38 sigma/H + sigma/R (cohesion offset plus Laplace pressure,
-SPEC.md section 8); writes squareDroplet.png."""
+against the reference dp = c sigma/H + sigma/R (cohesion offset plus Laplace pressure,
+SPEC.md section 8; c of the case's pair-force profile, from the log); writes squareDroplet.png."""
 import math
 import os
 import re
@@ -40,19 +40,20 @@ x = last.points[:, :2] - last.points[:, :2].mean(axis=0)
 R = math.sqrt(len(x) * dx * dx / math.pi)
 inner = np.linalg.norm(x, axis=1) < 0.5 * R
 dp = float(np.asarray(last.point_data["p"]).ravel()[inner].mean())
-reference = 6.38 * sigma / H + sigma / R
+c = float(re.search(r"cohesion offset\s+=\s*\S+ Pa \(predicted ([0-9.eE+-]+) sigma/H", log).group(1))
+reference = c * sigma / H + sigma / R
 
 fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
 left.plot(t, aspect, "o-", label="Spherule")
 left.axhline(1 + 0.5 * dx / R, color="k", ls="--", label="disc (1 + dx/2R)")
 left.axhline(math.sqrt(math.pi / 2), color="grey", ls=":", label="square (sqrt(pi/2))")
 left.set_xlabel("t (s)"); left.set_ylabel("max |r - centroid| / R"); left.legend(); left.set_title("rounding")
-right.bar(["Spherule", "6.38 sigma/H + sigma/R"], [dp, reference], color=["C0", "k"])
+right.bar(["Spherule", "%.3g sigma/H + sigma/R" % c], [dp, reference], color=["C0", "k"])
 right.set_ylabel("mean p, inner half (Pa)")
 right.set_title("pressure jump: %.4g vs %.4g (%+.1f%%)" % (dp, reference, 100 * (dp / reference - 1)))
 fig.tight_layout()
 fig.savefig(os.path.join(case, "squareDroplet.png"), dpi=100)
 print("max |r - centroid| / R: %.4f at t = 0 (square sqrt(pi/2) = 1.2533) -> %.4f (disc 1 + dx/2R = %.4f)"
       % (aspect[0], aspect[-1], 1 + 0.5 * dx / R))
-print("mean p of the inner half %.6g Pa, reference 6.38 sigma/H + sigma/R = %.6g Pa (%+.2f%%)"
-      % (dp, reference, 100 * (dp / reference - 1)))
+print("mean p of the inner half %.6g Pa, reference %.4g sigma/H + sigma/R = %.6g Pa (%+.2f%%)"
+      % (dp, c, reference, 100 * (dp / reference - 1)))
