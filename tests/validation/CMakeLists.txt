@@ -113,14 +113,13 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
-# H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 6 = 11 mu R/sigma, densityInvariance 0.1):
-# within 10 degrees of 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75. Disabled, not loosened:
-# measured 116.1 / 99.2 / 72.3 degrees; sRatio 0.75 is settled (72.3 / 71.8 / 72.2 / 71.9 at
-# t = 6 / 9 / 12 / 15), 2.3 degrees beyond the tolerance. Without densityInvariance the liquid
-# passes between the fixed wall particles (10 / 36 / 54 of 196 below the wall line) and the angle
-# falls through the requested one (102.9 / 68.6 / 43.2 at t = 6). ~55 s wall on one core.
+# H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 12 = 22 mu R/sigma, densityInvariance 0.1,
+# tapered profile): within 10 degrees of 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75.
+# Measured 114.9 / 92.5 / 69.4 degrees; settled: 116.1 / 92.5 / 69.2 at t = 15, 116.3 / 93.0 at
+# t = 18. The paper's cosine profile gave 116.1 / 99.2 / 72.3 at t = 6 (0.75 settled at 71.8-72.3:
+# outside). Without densityInvariance the liquid passes between the fixed wall particles (10 / 36
+# / 54 of 196 below the wall line, cosine). ~3.5 min wall on one core for the three runs.
 spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.py validation)
-set_tests_properties(surfaceSessileDroplet PROPERTIES DISABLED TRUE)
 # S2 oscillating drop, 2D, n = 2, R/dx = 20, Oh = 0.05 (tutorial surfaceTension/oscillatingDroplet,
 # started round with u = U0 (x, -y)/R): period within 5% of 2 pi sqrt(rho R^3/(6 sigma)), damping
 # within 15% of 4 nu/R^2. Disabled, not loosened: period 0.791 s against 2.576 s (-69%; the 1.5x

@@ -1,7 +1,7 @@
 """VALIDATION.md S4: contact angle (wetting). Tutorial surfaceTension/sessileDroplet: a 2D square
 block of liquid (14 x 14 particles; as a half disc R = 0.559 m, R/dx = 11; H = 4 dx) on a
 fixed solid wall 6 rows (1.5 H) thick, no gravity, Oh = mu/sqrt(rho sigma R) = 1.3, run to
-t = 6 = 11 mu R/sigma. s_ls/s_ll = 0.25, 0.5, 0.75 request 120, 90, 60 degrees from
+t = 12 = 22 mu R/sigma (settled). s_ls/s_ll = 0.25, 0.5, 0.75 request 120, 90, 60 degrees from
 cos(theta) = 2 s_ls/s_ll - 1 (SPEC.md section 8). The
 angle is measured as VALIDATION.md says (the tutorial's plot.py: a circle fitted to the
 free-surface particles more than H above the wall, its angle with the wall line). Threshold:
