@@ -54,7 +54,7 @@ def main():
                                  a_sigma_per_H=a * H / sigma, sigma_eff=b / tl.LAPLACE[dim] / sigma, r2=r2))
             series.append((dim, t, drops, a, b))
             print("%dD t %s: a %.4f sigma/H (predicted %.2f)  sigma_eff %.4f sigma  R^2 %.5f"
-                  % (dim, t, a * H / sigma, tl.OFFSET[dim], b / tl.LAPLACE[dim] / sigma, r2))
+                  % (dim, t, a * H / sigma, drops[0]["offset"], b / tl.LAPLACE[dim] / sigma, r2))
     with open(os.path.join(args.out, "laplace.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
         w.writeheader()
@@ -73,6 +73,9 @@ def main():
             xs = np.linspace(0, inv.max() * 1.05, 50)
             ax.plot(xs, a + b * xs, "-", color=line.get_color(),
                     label="fit: sigma_eff %.3f sigma" % (b / tl.LAPLACE[dim] / drops[0]["sigma"]))
+            d0 = drops[0]
+            ax.plot(xs, d0["offset"] * d0["sigma"] / d0["H"] + tl.LAPLACE[dim] * d0["sigma"] * xs, "k--",
+                    label="requested: %.3g sigma/H + %d sigma/R" % (d0["offset"], tl.LAPLACE[dim]))
         ax.set_xlabel("1/R (1/m)")
         ax.set_ylabel("mean p, inner half (Pa)")
         ax.set_title("%dD Laplace pressure, dp = a + b/R" % dim)
