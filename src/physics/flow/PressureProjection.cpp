@@ -38,21 +38,10 @@ void PressureProjection<Dim>::subtractPressureGradient(const Simulation<Dim>& si
                                                        const std::vector<char>& fixed)
 {
     Stopwatch watch;
-    const auto& nl = sim.neighbours;
-    const auto& m = sim.particles[sim.fields.mass];
-    const auto& rho = sim.particles[sim.fields.density];
     if (settings_.gradientCorrection) computeCorrection(sim);
 #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < U.size(); ++a) {
-        if (fixed[a]) continue;
-        Vec<Dim> g = Vec<Dim>::Zero();
-        const double pa = p[a] / (rho[a] * rho[a]);
-        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
-            const int b = nl.neighbour[q];
-            g += m[b] * (pa * correctedGradient(a, nl.gradW[q]) + p[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
-        }
-        U[a] -= dt * g;
-    }
+    for (std::size_t a = 0; a < U.size(); ++a)
+        if (!fixed[a]) U[a] -= dt * symmetricGradient(sim, a, p);
     correctSeconds_ += watch.seconds();
 }
 
@@ -167,16 +156,13 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     correction_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
-        Vec<Dim> g = Vec<Dim>::Zero();
-        const double pa = p[a] / (rho[a] * rho[a]);
-        const double Ra = pa < 0 ? -stress * pa : 0.0;
-        const double ia = increment_[a] / (rho[a] * rho[a]);
-        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
-            const int b = nl.neighbour[q];
-            const double pb = p[b] / (rho[b] * rho[b]);
-            const double ib = increment_[b] / (rho[b] * rho[b]);
-            g += m[b] * (ia * correctedGradient(a, nl.gradW[q]) + ib * correctedGradient(b, nl.gradW[q]));
-            if (stress > 0) {
+        Vec<Dim> g = symmetricGradient(sim, a, increment_);
+        if (stress > 0) {
+            const double pa = p[a] / (rho[a] * rho[a]);
+            const double Ra = pa < 0 ? -stress * pa : 0.0;
+            for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
+                const int b = nl.neighbour[q];
+                const double pb = p[b] / (rho[b] * rho[b]);
                 const double R = Ra + (pb < 0 ? -stress * pb : 0.0);
                 const double f = nl.W[q] * inverseWdx;
                 g += m[b] * R * (f * f) * (f * f) * nl.gradW[q];

@@ -67,6 +67,21 @@ private:
     {
         return settings_.gradientCorrection ? Vec<Dim>(kernelCorrection_[c].transpose() * gradW) : gradW;
     }
+    // (grad q / rho)_a = sum_b m_b (q_a/rho_a^2 L_a^T + q_b/rho_b^2 L_b^T) grad_a W_ab, the
+    // symmetric gradient of paper eq. 5 (L = I without gradientCorrection).
+    Vec<Dim> symmetricGradient(const Simulation<Dim>& sim, std::size_t a, const std::vector<double>& q) const
+    {
+        const auto& nl = sim.neighbours;
+        const auto& m = sim.particles[sim.fields.mass];
+        const auto& rho = sim.particles[sim.fields.density];
+        Vec<Dim> g = Vec<Dim>::Zero();
+        const double qa = q[a] / (rho[a] * rho[a]);
+        for (auto k = nl.offset[a]; k < nl.offset[a + 1]; ++k) {
+            const int b = nl.neighbour[k];
+            g += m[b] * (qa * correctedGradient(a, nl.gradW[k]) + q[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[k]));
+        }
+        return g;
+    }
     // The divergence the projection aims at instead of 0 (densityInvariance alpha > 0):
     // alpha (n_a - n0_a) / (n0_a dt), n the Shepard sum sum_b V_b W_ab (a number density) and
     // n0_a its value at the start (field shepard0), so that the drift of r += dt u (a spreading
