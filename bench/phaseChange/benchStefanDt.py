@@ -16,7 +16,6 @@ DIR/stefan_dt.csv and DIR/stefan_dt.png (DIR default /tmp/spherule-bench/phaseCh
 the table. Never fails on accuracy: it measures."""
 import argparse
 import csv
-import importlib.util
 import math
 import os
 import re
@@ -29,13 +28,6 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "validation"))
 import casekit  # noqa: E402
 
 import numpy as np  # noqa: E402
-
-
-def stefan_module(case):
-    spec = importlib.util.spec_from_file_location("stefan_plot", os.path.join(case, "plot.py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 # Model names of the sweep: the phaseChange entries each sets.
@@ -82,7 +74,7 @@ def energy_error(case):
 def run_point(root, model, spacing, limit, multiple):
     """multiple 0: the reference, dt adjusted by the solver (latentBand limit, SPEC.md 9)."""
     case = prepare(root, "%s_x%g" % (model, multiple), model, spacing)
-    stefan = stefan_module(case)
+    stefan = casekit.plot_module(case)
     end_time = stefan.entry(case, "system/controlDict", "endTime")
     if multiple > 0:
         dt = multiple * limit

@@ -9,7 +9,7 @@ and hands meshio an inline-binary file, which meshio reads without renaming anyt
 
 Usage from a tutorial's plot.py:
     sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC", ...), "python"))
-    import spheruleVtu; mesh = spheruleVtu.read(path)
+    import spheruleVtu; mesh = spheruleVtu.read(path); times = spheruleVtu.time_dirs(case)
 """
 import base64
 import os
@@ -58,6 +58,16 @@ def _inline(raw):
         array.text = base64.b64encode(struct.pack(fmt, len(data)) + data).decode()
     root.attrib.pop("compressor", None)
     return ET.tostring(root, encoding="unicode")
+
+
+def time_dirs(case):
+    """[(time, directory name)] of the case's written times (numeric directories holding
+    particles.vtu), sorted by time."""
+    times = []
+    for d in os.listdir(case):
+        if re.fullmatch(r"[-+]?[0-9.]+(e[-+]?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
+            times.append((float(d), d))
+    return sorted(times)
 
 
 def read(path):

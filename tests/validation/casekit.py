@@ -135,11 +135,24 @@ def series(case):
 
 def time_dirs(case):
     """Numeric time directories holding particles.vtu, sorted by value."""
-    dirs = []
-    for d in os.listdir(case):
-        if re.fullmatch(r"[-+]?[0-9.]+(e[-+]?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
-            dirs.append((float(d), d))
-    return [d for _, d in sorted(dirs)]
+    return [name for _, name in spheruleVtu.time_dirs(case)]
+
+
+def plot_module(directory):
+    """The plot.py of a case or tutorial directory (a path, or a name under tutorials/) as a
+    module, without writing __pycache__ into it."""
+    import importlib.util
+    if not os.path.isabs(directory):
+        directory = os.path.join(PROJECT, "tutorials", directory)
+    name = "plot_" + re.sub(r"\W", "_", os.path.basename(os.path.normpath(directory)))
+    spec = importlib.util.spec_from_file_location(name, os.path.join(directory, "plot.py"))
+    module = importlib.util.module_from_spec(spec)
+    saved, sys.dont_write_bytecode = sys.dont_write_bytecode, True
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.dont_write_bytecode = saved
+    return module
 
 
 def read_vtu(path):

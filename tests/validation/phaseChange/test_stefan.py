@@ -6,8 +6,6 @@ twoPhase: T_s0 from the tutorial (St_l = St_s = 0.1, lambda 0.189134); onePhase:
 (SPEC.md 4), compared with the two-phase solution for that T_s0 (lambda by bisection).
 Thresholds: front error <= 1% (dT = 0.05 (Tw - Tm)), liquid theta relative L2 <= 2%, at least
 20 particles across the melt layer at the end."""
-import importlib.util
-import math
 import os
 import shutil
 import sys
@@ -20,13 +18,6 @@ PROFILE_TOLERANCE = 0.02
 MIN_LAYER_PARTICLES = 20
 
 
-def stefan_module(case):
-    spec = importlib.util.spec_from_file_location("stefan_plot", os.path.join(case, "plot.py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def main():
     model_name, variant = sys.argv[1], sys.argv[2]
     case = casekit.copy_case("phaseChange/stefanSlab", name="stefan")
@@ -34,7 +25,7 @@ def main():
     if len(sys.argv) > 3:
         casekit.set_entry(case, "constant/physicsProperties", "phaseChange.latentSpreading", sys.argv[3])
         model_name += " latentSpreading " + sys.argv[3]
-    stefan = stefan_module(case)
+    stefan = casekit.plot_module(case)
     if variant == "onePhase":
         Tm = stefan.entry(case, "constant/thermophysicalProperties", "Tm")
         dT = stefan.entry(case, "constant/thermophysicalProperties", "dT")

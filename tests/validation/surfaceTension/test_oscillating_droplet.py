@@ -13,9 +13,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import casekit  # noqa: E402
 
-sys.dont_write_bytecode = True  # no __pycache__ in the tutorial
-sys.path.insert(0, os.path.join(casekit.PROJECT, "tutorials", "surfaceTension", "oscillatingDroplet"))
-from plot import oscillation  # noqa: E402
+oscillation = casekit.plot_module("surfaceTension/oscillatingDroplet").oscillation
 
 period_tol = float(sys.argv[1]) if len(sys.argv) > 1 else 0.05
 gamma_tol = float(sys.argv[2]) if len(sys.argv) > 2 else 0.15

@@ -14,9 +14,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import casekit  # noqa: E402
 
-sys.dont_write_bytecode = True  # no __pycache__ in the tutorial
-sys.path.insert(0, os.path.join(casekit.PROJECT, "tutorials", "surfaceTension", "sessileDroplet"))
-from plot import contact_angle  # noqa: E402
+contact_angle = casekit.plot_module("surfaceTension/sessileDroplet").contact_angle
 
 tolerance = float(sys.argv[1]) if len(sys.argv) > 1 else 10.0
 

@@ -14,9 +14,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import casekit  # noqa: E402
 
-sys.dont_write_bytecode = True  # no __pycache__ in the tutorial
-sys.path.insert(0, os.path.join(casekit.PROJECT, "tutorials", "surfaceTension", "viscousRelaxation"))
-from plot import decay  # noqa: E402
+decay = casekit.plot_module("surfaceTension/viscousRelaxation").decay
 
 gamma_tol = float(sys.argv[1]) if len(sys.argv) > 1 else 0.10
 dt_tol = float(sys.argv[2]) if len(sys.argv) > 2 else 0.02

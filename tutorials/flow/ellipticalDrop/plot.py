@@ -2,7 +2,6 @@
 """Elliptical drop: semi-axes from second moments (normalised by t = 0) against the
 analytical solution of Monaghan (1994); writes ellipticalDrop.png."""
 import os
-import re
 import sys
 
 import matplotlib
@@ -36,11 +35,7 @@ def semi_axes(points):
     return 2 * np.sqrt((c[:, 0] ** 2).mean()), 2 * np.sqrt((c[:, 1] ** 2).mean())
 
 
-times = []
-for d in os.listdir(case):
-    if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
-        times.append((float(d), d))
-times.sort()
+times = spheruleVtu.time_dirs(case)
 t, ax, ay = [], [], []
 for value, name in times:
     ex, ey = semi_axes(spheruleVtu.read(os.path.join(case, name, "particles.vtu")).points[:, :2])

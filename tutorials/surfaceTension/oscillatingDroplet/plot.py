@@ -25,13 +25,8 @@ case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.
 
 def deformation(case):
     """(t, D) of the written times of a finished case."""
-    times = []
-    for d in os.listdir(case):
-        if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
-            times.append((float(d), d))
-    times.sort()
     t, D = [], []
-    for value, name in times:
+    for value, name in spheruleVtu.time_dirs(case):
         mesh = spheruleVtu.read(os.path.join(case, name, "particles.vtu"))
         x = mesh.points[:, :2] - mesh.points[:, :2].mean(axis=0)  # equal volumes: plain means
         mxx, myy = np.mean(x[:, 0] ** 2), np.mean(x[:, 1] ** 2)

@@ -28,14 +28,6 @@ def quintic_2d(r, h):
     return 7 / (478 * math.pi * h * h) * w
 
 
-def output_times(case):
-    times = []
-    for d in os.listdir(case):
-        if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
-            times.append((float(d), d))
-    return sorted(times)
-
-
 def fit_circle(x, y):
     """Algebraic least-squares circle (Kasa 1976): x^2 + y^2 + D x + E y + F = 0."""
     A = np.column_stack([x, y, np.ones_like(x)])
@@ -53,7 +45,7 @@ def contact_angle(case, name=None):
     requested = float(re.search(r"contactAngle\s+=?\s*([0-9.eE+-]+) degrees", log).group(1))
     H = float(re.search(r"cutoff \(H\)\s+=?\s*([0-9.eE+-]+) m", log).group(1))
     dx = float(re.search(r"spacing \(dx\)\s+([0-9.eE+-]+)", log).group(1))
-    times = output_times(case)
+    times = spheruleVtu.time_dirs(case)
     # The wall is what lies below y = 0 at t = 0 (particleDict); it is fixed, and the
     # particle order is kept, so the same indices are the wall at every time.
     first = spheruleVtu.read(os.path.join(case, times[0][1], "particles.vtu"))

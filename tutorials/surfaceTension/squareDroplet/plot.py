@@ -23,11 +23,7 @@ sigma = float(re.search(r"\n    sigma\s+=?\s*([0-9.eE+-]+) N/m", log).group(1))
 H = float(re.search(r"cutoff \(H\)\s+=?\s*([0-9.eE+-]+) m", log).group(1))
 dx = float(re.search(r"spacing \(dx\)\s+([0-9.eE+-]+)", log).group(1))
 
-times = []
-for d in os.listdir(case):
-    if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and os.path.isfile(os.path.join(case, d, "particles.vtu")):
-        times.append((float(d), d))
-times.sort()
+times = spheruleVtu.time_dirs(case)
 t, aspect = [], []
 for value, name in times:
     mesh = spheruleVtu.read(os.path.join(case, name, "particles.vtu"))
