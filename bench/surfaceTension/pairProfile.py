@@ -17,7 +17,13 @@ import math
 import os
 
 import numpy as np
-from scipy.integrate import cumulative_trapezoid, quad
+
+X = np.linspace(0.0, 1.0, 200001)  # quadrature grid on [0, 1] (numpy only: no scipy in the dependencies)
+
+
+def cumulative_trapezoid(y, x):
+    """int_x[0]^x y, trapezoidal, starting at 0."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(x))])
 
 PROFILES = {
     "cosine": lambda x: np.cos(1.5 * np.pi * x),
@@ -27,7 +33,7 @@ PROFILES = {
 
 def sigma_2d(f):
     """sigma / (s n^2 H^4) = -(1/3) int_0^1 f x^3 dx (Kirkwood-Buff)."""
-    return -quad(lambda x: f(x) * x ** 3, 0, 1)[0] / 3
+    return -np.trapz(f(X) * X ** 3, X) / 3
 
 
 def lattice(kind, N, shear):
@@ -79,10 +85,10 @@ def mode_stiffness(f, R, n=2, M=3000, eps=0.02):
     """K / K_sharp of the n-mode, H = 1."""
     r = np.linspace(0, 1, 20001)
     F = f(r)
-    phi = -cumulative_trapezoid(F[::-1], r[::-1], initial=0)[::-1]  # phi(r) = int_r^1 F
-    I = cumulative_trapezoid(phi * r, r, initial=0)
+    phi = -cumulative_trapezoid(F[::-1], r[::-1])[::-1]  # phi(r) = int_r^1 F
+    I = cumulative_trapezoid(phi * r, r)
     Gp = np.where(r > 0, I / np.maximum(r, 1e-300), 0)
-    G = cumulative_trapezoid(Gp, r, initial=0)
+    G = cumulative_trapezoid(Gp, r)
 
     def Gfun(d):
         return np.where(d <= 1, np.interp(d, r, G), G[-1] + I[-1] * np.log(np.maximum(d, 1e-300)))
