@@ -128,7 +128,10 @@ spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.p
 # 12 sigma/(rho H R^2)), the shear stiffness of the pair-force lattice; at U0 = 0.6 (D ~ 0.24) the
 # drop yields and creeps back without oscillating (the S3 creep). ~3100 steps, ~33 s on one core.
 # That stiffness is the kink of the paper's profile at the cutoff (SPEC.md 8). Now (tutorial:
-# tapered profile, h = 2 dx, incremental pressure): period 1.27 times the theory, damping 1.07;
-# S1's settled drops show the same effective sigma (0.65 of the requested, above).
+# tapered profile, h = 2 dx, incremental pressure): period 1.27 times the theory, damping 1.07.
+# That was the projection (SPEC.md 8: the deformed drop lost area at second order, and the
+# cohesion pressure ~7 sigma/H made that a ~40% weaker capillary force). Now (tutorial:
+# gradientCorrection on, projection exact, CHOLMOD): period 0.942, damping 0.974 (h = 2 dx);
+# 0.958 / 0.849 at h = 2.5 dx, 0.999 / 0.757 at h = 3 dx; at R/dx 10 (h = 2 dx) 0.974 / 0.74.
 spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
 set_tests_properties(surfaceOscillatingDroplet PROPERTIES DISABLED TRUE)

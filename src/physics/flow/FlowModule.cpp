@@ -83,6 +83,17 @@ void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
         sim.log.warning("constant/transportProperties: solid.mu: solidMotion viscous with solid.mu " +
                         formatNumber(settings_.muSolid) + " Pa s, only " + formatNumber(settings_.muSolid / settings_.muLiquid, 3) +
                         " times liquid.mu: the solid will deform (SPEC.md section 7 recommends >= 1e3)");
+    // SPEC.md 8: the pair force's cohesion pressure (~7 sigma/H) turns the second-order area
+    // change the uncorrected projection allows a deformed drop into a ~40% loss of the capillary
+    // force (S2 period 1.27x at R/dx 20; 0.94x with both set).
+    if (sim.physics.surfaceTension.on &&
+        (settings_.projection != ProjectionScheme::exact || !settings_.gradientCorrection))
+        sim.log.warning("constant/physicsProperties: flow: surfaceTension with " +
+                        std::string(settings_.projection != ProjectionScheme::exact ? "projection approximate" : "") +
+                        (settings_.projection != ProjectionScheme::exact && !settings_.gradientCorrection ? " and " : "") +
+                        (settings_.gradientCorrection ? "" : "gradientCorrection off") +
+                        ": a deformed drop does not keep its area and the capillary force comes out ~40% weak "
+                        "(SPEC.md 8); set flow { gradientCorrection on; projection exact; } with p { solver CHOLMOD; }");
     if (referenceShepard_) {
         auto& n0 = sim.particles[*referenceShepard_];
         if (std::all_of(n0.begin(), n0.end(), [](double v) { return v == 0; })) n0 = sim.freeSurface.shepard();
