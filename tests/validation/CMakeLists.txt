@@ -110,8 +110,12 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # laplacian viscous operator, incremental pressure): ratio 0.804, halving dt changes gamma by 1.70%
 # (ok). The decay slows as the disc rounds: rate 0.96 / 0.89 / 0.81 / 0.73 / 0.65 of sigma/(mu R)
 # over t = 0-2 / 2-4 / 4-6 / 6-8 / 8-10. With momentumConserving viscosity 0.56 (t < 3). 13 min.
-spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py validation)
-set_tests_properties(surfaceViscousRelaxation PROPERTIES DISABLED TRUE)
+# Now (tutorial: gradientCorrection on, projection exact, CHOLMOD, momentumConserving; SPEC.md 8:
+# the old projection let the deformed drop lose area, a ~40% weaker capillary force): ratio 0.9152
+# at the default capillary dt 0.003154 s, 0.9157 at half of it (0.05%); the rate still slows as
+# the disc rounds (1.002 / 0.965 / 0.927 / 0.885 / 0.839 over t = 0-2 / ... / 8-10: the lattice's
+# shear stiffness). Label long (./Alltest -long): ~10 min for the two runs on one core.
+spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py long)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
 # H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 12 = 22 mu R/sigma, densityInvariance 0.1,
 # tapered profile): within 10 degrees of 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75.

@@ -3,6 +3,7 @@ spheruleDict, run it through its Allrun, and read its VTK output with meshio.
 
 Every test calls these with the build's bin directory on PATH (CTest passes
 SPHERULE_BUILD; the tutorials' Allrun scripts source etc/RunFunctions)."""
+import atexit
 import os
 import re
 import shutil
@@ -32,9 +33,13 @@ def environment():
 
 
 def copy_case(tutorial, name=None, root=None):
-    """Copies tutorials/<tutorial> into a fresh temporary directory; returns its path."""
+    """Copies tutorials/<tutorial> into a fresh temporary directory; returns its path. The
+    temporary directory goes when the script exits, unless SPHERULE_KEEP_CASES is set."""
     src = os.path.join(PROJECT, "tutorials", tutorial)
-    root = root or tempfile.mkdtemp(prefix="spherule_")
+    if root is None:
+        root = tempfile.mkdtemp(prefix="spherule_")
+        if not os.environ.get("SPHERULE_KEEP_CASES"):
+            atexit.register(shutil.rmtree, root, True)
     dst = os.path.join(root, name or os.path.basename(tutorial))
     shutil.copytree(src, dst, ignore=shutil.ignore_patterns("log.*", "[0-9]*", "postProcessing", "*.pvd", "*.png"))
     return dst
