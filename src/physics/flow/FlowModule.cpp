@@ -86,12 +86,11 @@ void FlowModule<Dim>::initialise(Simulation<Dim>& sim)
     // SPEC.md 8: the pair force's cohesion pressure (~7 sigma/H) turns the second-order area
     // change the uncorrected projection allows a deformed drop into a ~40% loss of the capillary
     // force (S2 period 1.27x at R/dx 20; 0.94x with both set).
-    if (sim.physics.surfaceTension.on &&
-        (settings_.projection != ProjectionScheme::exact || !settings_.gradientCorrection))
-        sim.log.warning("constant/physicsProperties: flow: surfaceTension with " +
-                        std::string(settings_.projection != ProjectionScheme::exact ? "projection approximate" : "") +
-                        (settings_.projection != ProjectionScheme::exact && !settings_.gradientCorrection ? " and " : "") +
-                        (settings_.gradientCorrection ? "" : "gradientCorrection off") +
+    std::string areaLosing;
+    if (settings_.projection != ProjectionScheme::exact) areaLosing = "projection approximate";
+    if (!settings_.gradientCorrection) areaLosing += (areaLosing.empty() ? "" : " and ") + std::string("gradientCorrection off");
+    if (sim.physics.surfaceTension.on && !areaLosing.empty())
+        sim.log.warning("constant/physicsProperties: flow: surfaceTension with " + areaLosing +
                         ": a deformed drop does not keep its area and the capillary force comes out ~40% weak "
                         "(SPEC.md 8); set flow { gradientCorrection on; projection exact; } with p { solver CHOLMOD; }");
     if (referenceShepard_) {
