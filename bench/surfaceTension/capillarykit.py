@@ -2,10 +2,8 @@
 a copy of tutorials/surfaceTension/squareDroplet (a square of liquid rounding to a disc under
 the pairwise force, implicit viscosity) with mu, the spacing and the viscosity scheme set
 through spheruleDict, run `adjustTimeStep no` so that dt is exactly the one asked for."""
-import atexit
 import math
 import os
-import shutil
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -20,15 +18,13 @@ class Drop:
     def __init__(self, mu, spacing=0.05, scheme="implicit", tutorial="surfaceTension/squareDroplet"):
         self.mu, self.spacing, self.scheme = mu, spacing, scheme
         self.path = casekit.copy_case(tutorial)
-        if not os.environ.get("SPHERULE_KEEP_CASES"):
-            atexit.register(shutil.rmtree, os.path.dirname(self.path), True)
         c = self.path
         for phase in ("liquid", "solid"):
             casekit.set_entry(c, "constant/transportProperties", phase + ".mu", repr(mu))
         casekit.set_entry(c, "constant/physicsProperties", "flow.viscosity", scheme)
         casekit.set_entry(c, "system/particleDict", "spacing", repr(spacing))
-        self.sigma = float(casekit.get_entry(c, "constant/surfaceProperties", "sigma").split()[-1])
-        self.rho = float(casekit.get_entry(c, "constant/transportProperties", "liquid.rho").split()[-1])
+        self.sigma = casekit.get_number(c, "constant/surfaceProperties", "sigma")
+        self.rho = casekit.get_number(c, "constant/transportProperties", "liquid.rho")
         self.h = float(casekit.get_entry(c, "system/sphSchemes", "hByDx")) * spacing
         casekit.run(["spheruleParticles"], cwd=c)
 

@@ -63,26 +63,21 @@ FIELDS = ["sweep", "Oh", "Oh_measured", "mu", "scheme", "R_by_dx", "particles", 
 NUMBER = r"([0-9.eE+-]+)"
 
 
-def number_entry(case, file, entry):
-    """The value of a dictionary entry, dimensions dropped ("[1 -1 -1 0 0 0 0] 10" -> 10)."""
-    return float(casekit.get_entry(case, file, entry).split()[-1])
-
-
 def prepare(root, name, oh, scheme, r_by_dx, end_scale):
     """A copy of the tutorial at this Ohnesorge number, viscosity scheme and resolution; the
     end time and write interval scaled with mu so that every run covers the same decay times."""
     case = casekit.copy_case(TUTORIAL, name=name, root=root)
-    tutorial_mu = number_entry(case, "constant/transportProperties", "liquid.mu")
-    rho = number_entry(case, "constant/transportProperties", "liquid.rho")
-    sigma = number_entry(case, "constant/surfaceProperties", "sigma")
+    tutorial_mu = casekit.get_number(case, "constant/transportProperties", "liquid.mu")
+    rho = casekit.get_number(case, "constant/transportProperties", "liquid.rho")
+    sigma = casekit.get_number(case, "constant/surfaceProperties", "sigma")
     mu = oh * math.sqrt(rho * sigma * 1.0)  # R = 1 m nominal, as the tutorial's Oh = 10
     for phase in ("liquid", "solid"):
         casekit.set_entry(case, "constant/transportProperties", phase + ".mu", "[1 -1 -1 0 0 0 0] %.10g" % mu)
     casekit.set_entry(case, "constant/physicsProperties", "flow.viscosity", scheme)
     casekit.set_entry(case, "system/particleDict", "spacing", "%.10g" % (1.0 / r_by_dx))
     scale = end_scale * mu / tutorial_mu
-    end_time = scale * number_entry(case, "system/controlDict", "endTime")
-    write_interval = scale * number_entry(case, "system/controlDict", "writeInterval")
+    end_time = scale * casekit.get_number(case, "system/controlDict", "endTime")
+    write_interval = scale * casekit.get_number(case, "system/controlDict", "writeInterval")
     casekit.set_entry(case, "system/controlDict", "endTime", "%.10g" % end_time)
     casekit.set_entry(case, "system/controlDict", "writeInterval", "%.10g" % write_interval)
     return case, dict(mu=mu, rho=rho, sigma=sigma, end_time=end_time)

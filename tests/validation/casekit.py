@@ -54,6 +54,11 @@ def get_entry(case, file, entry):
     return run(["spheruleDict", file, "-case", case, "-entry", entry], cwd=case).stdout.strip()
 
 
+def get_number(case, file, entry):
+    """The value of a numeric entry, its dimensions dropped ("[1 -1 -1 0 0 0 0] 10" -> 10.0)."""
+    return float(get_entry(case, file, entry).split()[-1])
+
+
 def run(cmd, cwd, check=True, timeout=1800):
     result = subprocess.run(cmd, cwd=cwd, env=environment(), capture_output=True, text=True, timeout=timeout)
     if check and result.returncode != 0:

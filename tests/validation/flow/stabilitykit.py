@@ -2,11 +2,9 @@
 and F2's low-Re variant): a copy of tutorials/flow/taylorGreen with the viscosity, scheme,
 operator, kernel and resolution set through spheruleDict, run with `adjustTimeStep no` so
 that dt is exactly the one asked for (the stability limits then do not cap it; the log warns)."""
-import atexit
 import math
 import os
 import re
-import shutil
 import sys
 import time
 
@@ -26,8 +24,6 @@ class Case:
         self.mu, self.scheme, self.operator, self.kernel, self.spacing = mu, scheme, operator, kernel, spacing
         self.h = KERNELS[kernel] * spacing
         self.path = casekit.copy_case("flow/taylorGreen")
-        if not os.environ.get("SPHERULE_KEEP_CASES"):  # set it to inspect the runs afterwards
-            atexit.register(shutil.rmtree, os.path.dirname(self.path), True)
         c = self.path
         for phase in ("liquid", "solid"):
             casekit.set_entry(c, "constant/transportProperties", phase + ".mu", repr(mu))

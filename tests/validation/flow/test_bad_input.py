@@ -60,7 +60,6 @@ def main():
     print("%-20s exit %d  %s; last time %s  %s" % ("viscous mu_s = 10 mu_l", result.returncode,
                                                    warnings[0] if warnings else "(no warning)", dirs[-1],
                                                    "ok" if passed else "FAIL"))
-    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
     return 0 if ok else 1
 
 

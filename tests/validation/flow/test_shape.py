@@ -12,10 +12,8 @@ R/dx = 10): two bodies, ball first; the ball's radius of gyration within 0.25% o
 (R volume-equivalent), its surface area within 5% of 4 pi R^2 and sphericity within 5% of 1
 (unit-test tolerances at R/dx = 10); the cube's radius of gyration exact (side/sqrt(12)).
 Usage: test_shape.py SPACING"""
-import atexit
 import math
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -45,7 +43,6 @@ def rows_by_time(table):
 # --- 2D: the elliptical drop -------------------------------------------------------------
 spacing = float(sys.argv[1])
 case = casekit.copy_case("flow/ellipticalDrop")
-atexit.register(shutil.rmtree, os.path.dirname(case), True)
 casekit.set_entry(case, "system/particleDict", "spacing", repr(spacing))
 add_shape(case)
 casekit.run_allrun(case)
@@ -82,7 +79,6 @@ print("  circularity at t %g: %.4f; aspect-ratio error at intermediate times: %s
 
 # --- 3D: a ball and a cube at rest -------------------------------------------------------
 case = casekit.copy_case("basic/blockAndDisc")
-atexit.register(shutil.rmtree, os.path.dirname(case), True)
 casekit.set_entry(case, "constant/physicsProperties", "dimension", "3")
 casekit.set_entry(case, "system/particleDict", "spacing", "0.02")
 casekit.set_entry(case, "system/particleDict", "regions.block.min", "(1 1 1)")

@@ -26,7 +26,7 @@ max_distance_change, max_momentum_change, max_omega_error = map(float, sys.argv[
 
 case = casekit.copy_case("flow/spinningGrain", name="spinningGrain_" + mode)
 casekit.set_entry(case, "constant/physicsProperties", "flow.solidMotion", mode)
-mu_liquid = float(casekit.get_entry(case, "constant/transportProperties", "liquid.mu").split()[-1])
+mu_liquid = casekit.get_number(case, "constant/transportProperties", "liquid.mu")
 if mode == "viscous":
     casekit.set_entry(case, "constant/transportProperties", "solid.mu", "%g" % (mu_ratio * mu_liquid))
 casekit.set_entry(case, "system/particleDict", "spacing", spacing)

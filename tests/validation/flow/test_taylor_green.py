@@ -22,7 +22,7 @@ start = time.time()
 casekit.run_allrun(case)
 wall = time.time() - start
 
-nu = float(casekit.get_entry(case, "constant/transportProperties", "liquid.mu").split()[-1])  # rho = 1
+nu = casekit.get_number(case, "constant/transportProperties", "liquid.mu")  # rho = 1
 b = -8 * np.pi ** 2 * nu
 energy = casekit.read_dat(os.path.join(case, "postProcessing/energy/0/energy.dat"))
 rate = flowkit.log_slope(energy["Time"], energy["kineticEnergy"])

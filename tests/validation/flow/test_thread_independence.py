@@ -19,9 +19,7 @@ the iteration at which a CG stops, the iterates would differ by up to that toler
 1e-9 catches, and so does anything that depends on the thread schedule itself (a race, a
 neighbour order that follows the threads, an atomic sum), which shows at O(1e-8) or above.
 """
-import atexit
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -35,7 +33,6 @@ check = casekit.Checks()
 
 def prepare(tutorial, spacing, dt, steps, settings):
     case = casekit.copy_case(tutorial)
-    atexit.register(shutil.rmtree, os.path.dirname(case), True)
     for file, entry, value in settings:
         casekit.set_entry(case, file, entry, value)
     casekit.set_entry(case, "system/particleDict", "spacing", repr(spacing))

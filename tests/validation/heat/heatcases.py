@@ -17,8 +17,7 @@ def theta1(x, length, fo, terms=400):
     return np.sum(4 / (m * np.pi) * np.sin(m * np.pi * x[None, :] / length) * np.exp(-(m**2) * np.pi**2 * fo), axis=0)
 
 
-def number(case, file, key):
-    return float(casekit.get_entry(case, file, key).split()[-1])
+number = casekit.get_number
 
 
 def run_block(tutorial, n, fo=0.05, heat_factor=0.1, jitter=0.0, seed=1, scheme=None, extra=()):

@@ -80,7 +80,6 @@ def main():
     print("%-18s %-17s exit %d  %s; last time written %s  %s" % ("Tm out of range", app, result.returncode,
                                                                  located[0] if located else "(no warning)", end,
                                                                  "ok" if passed else "FAIL"))
-    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
     return 0 if ok else 1
 
 

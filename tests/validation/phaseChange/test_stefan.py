@@ -7,7 +7,6 @@ twoPhase: T_s0 from the tutorial (St_l = St_s = 0.1, lambda 0.189134); onePhase:
 Thresholds: front error <= 1% (dT = 0.05 (Tw - Tm)), liquid theta relative L2 <= 2%, at least
 20 particles across the melt layer at the end."""
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -41,7 +40,6 @@ def main():
           "theta L2 %.3f%% (<= %.0f%%); %.1f particles across the layer  %s"
           % (model_name, variant, model.lam, model.st_l, model.st_s, t, s, model.front(t), 100 * front_err,
              100 * FRONT_TOLERANCE, 100 * profile_err, 100 * PROFILE_TOLERANCE, layer, "ok" if ok else "FAIL"))
-    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
     return 0 if ok else 1
 
 

@@ -88,7 +88,6 @@ def main():
         ok &= passed
         print("%-18s %-17s exit %d  last time written %s  %s" % (label, app, result.returncode, last,
                                                                  "ok" if passed else "FAIL"))
-    shutil.rmtree(os.path.dirname(case), ignore_errors=True)
     return 0 if ok else 1
 
 
