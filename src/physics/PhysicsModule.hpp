@@ -37,6 +37,8 @@ public:
     virtual void solidMotion(Simulation<Dim>& sim, double dt) {}
     virtual void advect(Simulation<Dim>& sim, double dt) {}
     virtual void phase(Simulation<Dim>& sim) {}
+    // Before a time directory is written: derived output fields (not part of the state).
+    virtual void prepareOutput(Simulation<Dim>& sim) {}
 
     // Appended to the progress line: linear-solver iterations and residuals of this step.
     virtual std::string progress() const { return {}; }

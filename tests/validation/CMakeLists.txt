@@ -80,23 +80,19 @@ spherule_python_test(phaseStefanEffectiveCapacityKernelOnePhase phaseChange/test
 set_tests_properties(phaseStefanEffectiveCapacityKernelOnePhase PROPERTIES DISABLED TRUE)
 spherule_python_test(phaseBadInput phaseChange/test_bad_input.py validation)
 # Surface tension (VALIDATION.md S1; input errors). S1 runs tutorial surfaceTension/sphericalDroplet
-# (quintic h = 1.333 dx, H = 4 dx, approximate projection, implicit viscosity, t = 2 = 2 mu R/sigma).
-# Disabled, not loosened: fit R^2 0.9977 / 0.9961 (2D / 3D, >= 0.99 ok), offset a 3.6% / 7.8% below
-# 6.38 / 7.06 sigma/H (15% ok), but sigma from the 1/R slope is 1.515 / 1.547 times the requested
-# one (threshold 10%). Diagnosis (SPEC.md 8): force and calibration are right -- on the initial
-# lattice the first-step PPE pressure fits b = 0.998 sigma (a = 7.72 sigma/H, Dirichlet 0.5 dx
-# out) and the pair energy E = e N + sigma_E 2 pi R gives sigma_E = 1.00 sigma. The excess comes
-# from the drop not settling: the approximate projection lets the surface layer pack into a ring
-# (outer-ring particles 32 -> 60 at R/dx 10, 48 -> 112 at R/dx 20) while the pair energy rises,
-# and the fitted slope drifts with time (1.14 / 1.37 / 1.52 / 1.20 sigma at t = 0.5 / 1 / 2 / 10;
-# R/dx 30 still drifts at t = 16). Not a calibration constant. 3D also takes 79 s CPU (budget 60 s).
-# Now (tapered profile, incremental pressure, same h): R^2 0.9908, offset +1.5% of 7.06 sigma/H,
-# sigma 0.650 of the requested; densityInvariance 0.1 / 0.5 give 0.502 / 0.799: the 1/R slope is
-# 1% of the cohesion offset across the drops, so a density change of 0.5% between drops moves it.
+# (quintic h = dx, H = 3 dx, gradientCorrection on, projection exact, CHOLMOD, implicit viscosity)
+# over R/dx 10-30 (2D, t = 2) and 6-12 (3D, t = 0.5). The pressure is the radial integral of the
+# applied gradient gradP (etc/python/spherulePressure.py): with the exact projection the field p
+# carries the gradient's null modes (inner-half mean scatters, R^2 0.09 at h = 2 dx; SPEC.md 8).
+# Measured (one thread, as CTest runs): 2D sigma +2.9%, offset +5.8% of 7.06 sigma/H, R^2 0.9998
+# (+6.8% with two threads: the summation order changes the settling trajectory); 3D with the approximate
+# projection (CG) sigma +1.5%, offset +2.6% of 8.04 sigma/H, R^2 0.99995 (50 s on one core);
+# 3D exact (label long, ~6 min on one core) sigma +3.0%, offset +2.5% (+0.5% when it also writes
+# at t = 0.125, 0.25, 0.375: the step sequence moves it by ~3%). At H = 4 dx (hByDx 1.333)
+# 3D gives 0.88 of sigma: R/H 1.5-3 is too small a drop for the non-local force.
 spherule_python_test(surfaceLaplace2D surfaceTension/test_laplace.py validation 2 2)
-set_tests_properties(surfaceLaplace2D PROPERTIES DISABLED TRUE)
-spherule_python_test(surfaceLaplace3D surfaceTension/test_laplace.py validation 3 0.5)
-set_tests_properties(surfaceLaplace3D PROPERTIES DISABLED TRUE)
+spherule_python_test(surfaceLaplace3D surfaceTension/test_laplace.py validation 3 0.5 approximate)
+spherule_python_test(surfaceLaplace3DExact surfaceTension/test_laplace.py long 3 0.5)
 spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation)
 # S3 viscous relaxation, 2D, R/dx = 20, Oh = 10 (tutorial surfaceTension/viscousRelaxation): gamma within
 # 10% of sigma/(mu R), halving dt changes it by <= 2%. Disabled, not loosened: at a fixed dt of
@@ -137,5 +133,7 @@ spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.p
 # cohesion pressure ~7 sigma/H made that a ~40% weaker capillary force). Now (tutorial:
 # gradientCorrection on, projection exact, CHOLMOD): period 0.942, damping 0.974 (h = 2 dx);
 # 0.958 / 0.849 at h = 2.5 dx, 0.999 / 0.757 at h = 3 dx; at R/dx 10 (h = 2 dx) 0.974 / 0.74.
+# h = 2.125 dx 0.886 / 1.10, h = 2.25 dx 0.993 / 0.800 (laplacian viscous operator there 0.982 /
+# 0.445): the period follows the lattice's shear moduli, which are not monotone in h (SPEC.md 8).
 spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
 set_tests_properties(surfaceOscillatingDroplet PROPERTIES DISABLED TRUE)

@@ -188,6 +188,7 @@ void SolverLoop<Dim>::write()
         log_.warning("time " + name + " needs more digits than timePrecision " +
                      std::to_string(time_->controls().timePrecision) + " to keep its directory distinct");
     const TimeState state{time_->value(), time_->timeIndex(), time_->deltaT(), time_->deltaT0()};
+    for (auto& m : modules_) m->prepareOutput(*sim_);
     writeState(*sim_, name, state, *series_, time_->controls().writeFormat == WriteFormat::binary);
     time_->recordWrite();
     written_.push_back(caseDir_ / name);

@@ -39,6 +39,7 @@ void FlowModule<Dim>::registerFields(Simulation<Dim>& sim)
 {
     velocity_ = sim.particles.addVector("U");
     pressureField_ = sim.particles.addScalar("p");
+    pressureGradient_ = sim.particles.addVector("gradP");
     // The number density the density-invariance source holds each particle to (SPEC.md 5):
     // written, so that a restart keeps it.
     if (settings_.densityInvariance > 0) referenceShepard_ = sim.particles.addScalar("shepard0");
@@ -306,6 +307,17 @@ void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
     checkFinite(sim, dt);
     updateMotionLimits(U, dt);
     ++steps_;
+}
+
+// gradP = rho_a (grad p / rho)_a: the symmetric (corrected) gradient of the last step's total
+// pressure on its neighbour list, the force per volume that step's projection applied. With the
+// exact projection p itself carries G's checkerboard null modes (SPEC.md 5: G p = 0, they move
+// nothing), which can dwarf its mean; gradP is free of them and is the measure to integrate.
+template <int Dim>
+void FlowModule<Dim>::prepareOutput(Simulation<Dim>& sim)
+{
+    if (pressure_.solves() == 0) return;  // no projection yet: the last written gradP stands
+    pressure_.pressureGradient(sim, sim.particles[pressureField_], sim.particles[pressureGradient_]);
 }
 
 // Next step's CFL and force limits: |u^{n+1}| and |u^{n+1} - u^n| / dt.

@@ -47,6 +47,7 @@ public:
     void viscosity(Simulation<Dim>& sim, double dt) override;
     void forces(Simulation<Dim>& sim, double dt) override;
     void projection(Simulation<Dim>& sim, double dt) override;
+    void prepareOutput(Simulation<Dim>& sim) override;
     void solidMotion(Simulation<Dim>& sim, double dt) override;
     void advect(Simulation<Dim>& sim, double dt) override;
 
@@ -79,6 +80,7 @@ private:
 
     VectorField velocity_;
     ScalarField pressureField_;
+    VectorField pressureGradient_;  // gradP: the pressure gradient the last projection applied
     std::optional<ScalarField> referenceShepard_;  // shepard0, with densityInvariance
     std::vector<Vec<Dim>> oldVelocity_;  // u^n (preStep): force limit, trapezoidal advection
     std::vector<Vec<Dim>> shift_;        // particle shifting displacement of this step

@@ -174,6 +174,15 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
     correctSeconds_ += watch.seconds();
 }
 
+template <int Dim>
+void PressureProjection<Dim>::pressureGradient(const Simulation<Dim>& sim, const std::vector<double>& p,
+                                               std::vector<Vec<Dim>>& gradient) const
+{
+    const auto& rho = sim.particles[sim.fields.density];
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < p.size(); ++a) gradient[a] = rho[a] * symmetricGradient(sim, a, p);
+}
+
 // Kernel-gradient correction (Bonet & Lok 1999; SPEC.md section 5): M_a = sum_b V_b (r_b - r_a)
 // grad_a W_ab^T, L_a = M_a^-1, so that sum_b V_b (f_b - f_a) L_a^T grad W is exact for a linear f
 // on any particle arrangement. A near-singular M (a particle with few neighbours) keeps L = I.

@@ -46,6 +46,9 @@ public:
     void project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p, double dt,
                  const std::vector<char>& fixed);
 
+    // rho_a (grad p / rho)_a with the neighbour list and kernel correction of the last project().
+    void pressureGradient(const Simulation<Dim>& sim, const std::vector<double>& p, std::vector<Vec<Dim>>& gradient) const;
+
     // The last solve saw no free surface (singular system, gauge fixed as described above).
     bool closedDomain() const { return closed_; }
     const SolveReport& lastReport() const { return report_; }

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Spherical droplet at rest: pressure against distance from the centroid at the last written
-time, with the reference dp = c sigma/H + 2 sigma/R in 3D (c sigma/H + sigma/R in 2D), the
+time (integrated from the applied gradient gradP), with the reference dp = c sigma/H + 2 sigma/R in 3D (c sigma/H + sigma/R in 2D), the
 cohesion offset of the pairwise force (c from the log: 8.04 in 3D and 7.06 in 2D for the
 tapered profile, 7.06 and 6.38 for the cosine) plus the Laplace pressure (SPEC.md section 8);
 writes sphericalDroplet.png. R is the volume-equivalent radius of the particles."""
@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt
 sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
 import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
+import spherulePressure  # noqa: E402  (the pressure integrated from gradP)
 import numpy as np
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
@@ -26,18 +27,18 @@ dim = int(re.search(r"\n  dimension\s+([23])", log).group(1))
 
 times = spheruleVtu.time_dirs(case)
 mesh = spheruleVtu.read(os.path.join(case, times[-1][1], "particles.vtu"))
-x = mesh.points[:, :dim] - mesh.points[:, :dim].mean(axis=0)
-n = len(x)
+n = len(mesh.points)
 R = math.sqrt(n * dx ** 2 / math.pi) if dim == 2 else (3 * n * dx ** 3 / (4 * math.pi)) ** (1.0 / 3)
-r = np.linalg.norm(x, axis=1)
-p = np.asarray(mesh.point_data["p"]).ravel()
+# The pressure the applied gradient builds inwards from p = 0 outside (the field p of the exact
+# projection carries null modes of the gradient that move nothing: SPEC.md 5, 8).
+r, p = spherulePressure.radial_pressure(mesh, dim)
 # The offset per sigma/H of the case's pair-force profile, as the solver logs it.
 offset = float(re.search(r"cohesion offset\s+=\s*\S+ Pa \(predicted ([0-9.eE+-]+) sigma/H", log).group(1)) * sigma / H
 reference = offset + (1 if dim == 2 else 2) * sigma / R
 inner = r < 0.5 * R
 dp = float(p[inner].mean())
 
-plt.plot(r / R, p, ".", ms=3, label="Spherule, t = %s" % times[-1][1])
+plt.plot(r / R, p, ".", ms=3, label="Spherule (from gradP), t = %s" % times[-1][1])
 plt.axhline(reference, color="k", ls="--", label="offset + Laplace = %.4g Pa" % reference)
 plt.axhline(offset, color="grey", ls=":", label="cohesion offset %.3g sigma/H" % (offset * H / sigma))
 plt.axvline(0.5, color="grey", lw=0.5)
