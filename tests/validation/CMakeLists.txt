@@ -111,6 +111,7 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # at the default capillary dt 0.003154 s, 0.9157 at half of it (0.05%); the rate still slows as
 # the disc rounds (1.002 / 0.965 / 0.927 / 0.885 / 0.839 over t = 0-2 / ... / 8-10: the lattice's
 # shear stiffness). Label long (./Alltest -long): ~10 min for the two runs on one core.
+# With the rotational pressure update (the default since; SPEC.md 5): 0.9154, halving dt 0.03%.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py long)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
 # H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 12 = 22 mu R/sigma, densityInvariance 0.1,

@@ -299,7 +299,7 @@ void FlowModule<Dim>::projection(Simulation<Dim>& sim, double dt)
     if (rigidLag_.size() == U.size())
         for (std::size_t a = 0; a < U.size(); ++a) U[a] += rigidLag_[a];
     try {
-        pressure_.project(sim, U, p, dt, fixed_);
+        pressure_.project(sim, U, p, dt, fixed_, mu_);
     } catch (const Error& e) {
         throw NumericalFailure("flow: the pressure solve failed: " + std::string(e.what()) + "; " + diagnosis(dt),
                                suspects(sim, dt));
@@ -462,7 +462,9 @@ void FlowModule<Dim>::describe(Log& log) const
       << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
       << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; densityInvariance "
       << formatNumber(s.densityInvariance) << "; artificialStress " << formatNumber(s.artificialStress)
-      << "; incrementalPressure " << (s.incrementalPressure ? "on" : "off") << "; }\n";
+      << "; incrementalPressure " << (s.incrementalPressure ? "on" : "off");
+    if (s.incrementalPressure) o << "; pressureCorrection " << (s.rotationalPressure ? "rotational" : "standard");
+    o << "; }\n";
     o << "    solid              mu " << formatNumber(s.muSolid) << " Pa s";
     if (s.solidMotion == SolidMotion::rigid)
         o << "; rigid bodies (solid-solid neighbour components) with their particles' linear and angular "

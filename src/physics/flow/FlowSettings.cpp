@@ -34,7 +34,7 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
     o.checkKeywords(
         {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection",
-         "densityInvariance", "artificialStress", "incrementalPressure"});
+         "densityInvariance", "artificialStress", "incrementalPressure", "pressureCorrection"});
     s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
                       ? ViscosityScheme::implicitEuler
                       : ViscosityScheme::explicitEuler;
@@ -65,6 +65,12 @@ void readFlowOptions(const Dictionary& o, FlowSettings& s)
                                                  "carry its position correction from step to step): set one of them off");
     } else if (s.densityInvariance > 0) {
         s.incrementalPressure = false;
+    }
+    if (o.found("pressureCorrection")) {
+        s.rotationalPressure = o.getChoiceOr("pressureCorrection", {"standard", "rotational"}, "rotational") == "rotational";
+        if (s.rotationalPressure && !s.incrementalPressure)
+            throw o.error("pressureCorrection", "rotational is a form of the incremental pressure correction: set "
+                                                "incrementalPressure on, or remove the entry");
     }
     s.projection = o.getChoiceOr("projection", {"approximate", "exact"}, "approximate") == "exact"
                        ? ProjectionScheme::exact

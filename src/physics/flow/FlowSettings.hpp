@@ -50,6 +50,12 @@ struct FlowSettings {
     // the projection solves for the increment (default: on with surface tension unless
     // densityInvariance > 0, which it cannot be combined with; SPEC.md 5).
     bool incrementalPressure = false;
+    // With incrementalPressure: the rotational pressure update p^{n+1} = p^n + dp - mu div(u**)
+    // (Timmermans, Minev & van de Vosse 1996; Guermond, Minev & Shen 2006, eq. 3.17), default;
+    // `standard` drops the viscous term. The standard update's splitting error grows with mu dt:
+    // the Oh = 1000 S3 rate moved by +2.4% at dt = 0.1 tau_rho and +32% at 0.2 tau_rho, the
+    // rotational one by +0.6% / +2.7% (bench/surfaceTension/capillaryTimeStep.py, SPEC.md 8).
+    bool rotationalPressure = true;
 
     double muSolid = 0, muLiquid = 0;  // Pa s
     ViscosityMean viscosityMean = ViscosityMean::harmonic;

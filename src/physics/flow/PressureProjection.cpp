@@ -47,7 +47,7 @@ void PressureProjection<Dim>::subtractPressureGradient(const Simulation<Dim>& si
 
 template <int Dim>
 void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p,
-                                      double dt, const std::vector<char>& fixed)
+                                      double dt, const std::vector<char>& fixed, const std::vector<double>& mu)
 {
     Stopwatch watch;
     const auto& nl = sim.neighbours;
@@ -140,9 +140,13 @@ void PressureProjection<Dim>::project(const Simulation<Dim>& sim, std::vector<Ve
         }
     }
     increment_.resize(n);
+    // Rotational form (Guermond, Minev & Shen 2006, eq. 3.17): p^{n+1} = p^n + dp - mu div(u**).
+    // The velocity is corrected with dp alone; the viscous term keeps the pressure consistent
+    // with the viscous stress, which the standard update's splitting error leaves out.
+    const bool rotational = incremental && settings_.rotationalPressure;
     for (std::size_t a = 0; a < n; ++a) {
         increment_[a] = x_[a] + shift;
-        p[a] = incremental ? p[a] + increment_[a] : increment_[a];
+        p[a] = incremental ? p[a] + increment_[a] - (rotational ? mu[a] * divergence_[a] : 0.0) : increment_[a];
     }
 
     // u^{n+1} = u** - dt (grad p / rho)_a, symmetric gradient of the gauge pressure (paper eq. 5);

@@ -42,9 +42,10 @@ public:
                                   double dt, const std::vector<char>& fixed);
 
     // Solves the PPE for p (warm start from p's content), or with incrementalPressure for the
-    // increment of p (from 0), and corrects U in place. Fixed particles keep U = 0.
+    // increment of p (from 0), and corrects U in place. Fixed particles keep U = 0. mu: the
+    // particles' viscosities, for the rotational pressure update.
     void project(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, std::vector<double>& p, double dt,
-                 const std::vector<char>& fixed);
+                 const std::vector<char>& fixed, const std::vector<double>& mu);
 
     // rho_a (grad p / rho)_a with the neighbour list and kernel correction of the last project().
     void pressureGradient(const Simulation<Dim>& sim, const std::vector<double>& p, std::vector<Vec<Dim>>& gradient) const;
