@@ -28,15 +28,6 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "validation", "surfac
 import test_laplace as tl  # noqa: E402
 
 
-def fit(drops):
-    inv = np.array([1.0 / d["R"] for d in drops])
-    dp = np.array([d["dp"] for d in drops])
-    A = np.vstack([np.ones_like(inv), inv]).T
-    (a, b), *_ = np.linalg.lstsq(A, dp, rcond=None)
-    r2 = 1 - ((dp - A @ [a, b]) ** 2).sum() / ((dp - dp.mean()) ** 2).sum()
-    return a, b, r2
-
-
 def numbers(text, kind=float):
     return [kind(v) for v in text.split(",") if v]
 
@@ -69,7 +60,7 @@ def main():
                 for label, subset in (("test", test_set), ("all", drops)):
                     if len(subset) < 2 or (label == "all" and len(subset) == len(test_set)):
                         continue
-                    a, b, r2 = fit(subset)
+                    a, b, r2 = tl.fit(subset)
                     entry = dict(dim=dim, projection=projection, sigma=sigma, drops=label,
                                  ratios="/".join("%.0f" % (d["R"] / d["dx"]) for d in subset),
                                  sigma_eff=b / tl.LAPLACE[dim], sigma_error=b / tl.LAPLACE[dim] / sigma - 1,

@@ -36,11 +36,6 @@ RATIOS = {2: (10, 15, 20, 30), 3: (6, 8, 10, 12)}
 LAPLACE = {2: 1.0, 3: 2.0}    # dp = a + LAPLACE sigma / R
 
 
-def scalar(text):
-    """The value of a possibly dimensioned scalar entry: `[1 0 -2 0 0 0 0] 1` -> 1.0."""
-    return float(text.split()[-1])
-
-
 def logged(case, pattern):
     """A number the solver printed in its resolved-settings block."""
     with open(os.path.join(case, "log.spherule")) as fh:
@@ -57,7 +52,7 @@ def run_drop(dim, ratio, end_time, projection, root, sigma=None):
     if sigma is not None:
         casekit.set_entry(case, "constant/surfaceProperties", "sigma", "[1 0 -2 0 0 0 0] %.12g" % sigma)
     casekit.set_entry(case, "constant/physicsProperties", "dimension", dim)
-    dx = float(casekit.get_entry(case, "system/particleDict", "spacing"))
+    dx = casekit.get_number(case, "system/particleDict", "spacing")
     casekit.set_entry(case, "system/particleDict", "regions.drop.radius", "%.12g" % (ratio * dx))
     if end_time is not None:
         casekit.set_entry(case, "system/controlDict", "endTime", end_time)
@@ -72,8 +67,8 @@ def run_drop(dim, ratio, end_time, projection, root, sigma=None):
     casekit.run_allrun(case)
     wall = time.time() - started
 
-    sigma = scalar(casekit.get_entry(case, "constant/surfaceProperties", "sigma"))
-    mu = scalar(casekit.get_entry(case, "constant/transportProperties", "liquid.mu"))
+    sigma = casekit.get_number(case, "constant/surfaceProperties", "sigma")
+    mu = casekit.get_number(case, "constant/transportProperties", "liquid.mu")
     H = logged(case, r"cutoff \(H\)\s+=?\s*([0-9.eE+-]+) m")
     offset = logged(case, r"cohesion offset\s+=\s*\S+ Pa \(predicted ([0-9.eE+-]+) sigma/H")
     times = casekit.time_dirs(case)
@@ -91,6 +86,16 @@ def run_drop(dim, ratio, end_time, projection, root, sigma=None):
                 ca=float(np.linalg.norm(U, axis=1).max() * mu / sigma), sigma=sigma, H=H, dx=dx, offset=offset, wall=wall)
 
 
+def fit(drops):
+    """(a, b, R^2) of the least-squares fit dp = a + b/R over the drops."""
+    inv = np.array([1.0 / d["R"] for d in drops])
+    dp = np.array([d["dp"] for d in drops])
+    A = np.vstack([np.ones_like(inv), inv]).T
+    (a, b), *_ = np.linalg.lstsq(A, dp, rcond=None)
+    r2 = 1 - ((dp - A @ [a, b]) ** 2).sum() / ((dp - dp.mean()) ** 2).sum()
+    return a, b, r2
+
+
 def main():
     dim = int(sys.argv[1])
     end_time = sys.argv[2] if len(sys.argv) > 2 else None
@@ -103,12 +108,7 @@ def main():
         print("R/dx %2d: N %6d  R %.5g  inner %5d  dp %.6g (field p there: %.6g)  Ca (max|u| mu/sigma) %.3g"
               % (ratio, d["n"], d["R"], d["inner"], d["dp"], d["p"], d["ca"]))
     sigma, H = drops[0]["sigma"], drops[0]["H"]
-    inv = np.array([1.0 / d["R"] for d in drops])
-    dp = np.array([d["dp"] for d in drops])
-    A = np.vstack([np.ones_like(inv), inv]).T
-    (a, b), *_ = np.linalg.lstsq(A, dp, rcond=None)
-    fit = a + b * inv
-    r2 = 1 - ((dp - fit) ** 2).sum() / ((dp - dp.mean()) ** 2).sum()
+    a, b, r2 = fit(drops)
     measured = b / LAPLACE[dim]
     predicted = drops[0]["offset"] * sigma / H
     ca = max(d["ca"] for d in drops)
