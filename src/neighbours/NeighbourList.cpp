@@ -104,17 +104,40 @@ void resizePairArray(std::vector<T>& v, std::size_t n) {
 template <int Dim>
 void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>& kernel,
                                const DomainBox<Dim>& domain, double eta2) {
-    const double support = kernel.support();
+    if (!(eta2 >= 0)) throw Error("neighbour list: eta^2 must be non-negative");
+    buildPairs(x, kernel.support(), domain, "the kernel support radius");
+    resizePairArray(W, neighbour.size());
+    resizePairArray(gradW, neighbour.size());
+    resizePairArray(F, neighbour.size());
+    const int n = static_cast<int>(x.size());
+#pragma omp parallel for schedule(dynamic, 256)
+    for (int a = 0; a < n; ++a) {
+        for (std::int64_t p = offset[a]; p < offset[a + 1]; ++p) {
+            const double dist = r[p];
+            double w = 0, dW = 0;
+            kernel.evaluate(dist, w, dW);
+            W[p] = w;
+            // a != b pairs may still coincide: the gradient of a radial kernel vanishes there.
+            gradW[p] = dist > 0 ? Vec<Dim>(rab[p] * (dW / dist)) : Vec<Dim>::Zero();
+            const double denominator = dist * dist + eta2;
+            F[p] = denominator > 0 ? dist * dW / denominator : 0.0;
+        }
+    }
+}
+
+template <int Dim>
+void NeighbourList<Dim>::buildPairs(const std::vector<Vec<Dim>>& x, double radius, const DomainBox<Dim>& domain,
+                                    const std::string& radiusName) {
+    const double support = radius;
     const double support2 = squaredCutoff(support);
-    // Minimum image finds one image per pair: a period shorter than two support radii would
+    // Minimum image finds one image per pair: a period shorter than two radii would
     // need several images of the same neighbour.
     for (int d = 0; d < Dim; ++d) {
         if (domain.periodic[d] && domain.max[d] - domain.min[d] < 2 * support)
             throw Error("neighbour list: periodic length " + std::to_string(domain.max[d] - domain.min[d]) +
-                        " along axis " + std::to_string(d) + " is shorter than twice the kernel support radius (" +
+                        " along axis " + std::to_string(d) + " is shorter than twice " + radiusName + " (" +
                         std::to_string(2 * support) + ")");
     }
-    if (!(eta2 >= 0)) throw Error("neighbour list: eta^2 must be non-negative");
 
     cellList.build(x, support, domain);
     const int n = static_cast<int>(x.size());
@@ -150,12 +173,9 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
     resizePairArray(neighbour, total);
     resizePairArray(rab, total);
     resizePairArray(r, total);
-    resizePairArray(W, total);
-    resizePairArray(gradW, total);
-    resizePairArray(F, total);
 
     // Pass 2: fill each row (written by one thread only) sorted by neighbour index, so the
-    // output does not depend on the cell layout, and cache the pair terms (SPEC.md section 0).
+    // output does not depend on the cell layout.
 #pragma omp parallel for schedule(dynamic, 256)
     for (int a = 0; a < n; ++a) {
         const Vec<Dim> xa = x[a];
@@ -179,17 +199,7 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
             std::sort(neighbour.begin() + begin, neighbour.begin() + end);
             for (std::int64_t p = begin; p < end; ++p) rab[p] = domain.separation(xa, x[neighbour[p]]);
         }
-        for (std::int64_t p = begin; p < end; ++p) {
-            const double dist = rab[p].norm();
-            double w = 0, dW = 0;
-            kernel.evaluate(dist, w, dW);
-            r[p] = dist;
-            W[p] = w;
-            // a != b pairs may still coincide: the gradient of a radial kernel vanishes there.
-            gradW[p] = dist > 0 ? Vec<Dim>(rab[p] * (dW / dist)) : Vec<Dim>::Zero();
-            const double denominator = dist * dist + eta2;
-            F[p] = denominator > 0 ? dist * dW / denominator : 0.0;
-        }
+        for (std::int64_t p = begin; p < end; ++p) r[p] = rab[p].norm();
     }
 }
 
@@ -201,7 +211,38 @@ std::size_t NeighbourList<Dim>::memoryBytes() const {
            cellList.memoryBytes();
 }
 
+template <int Dim>
+void SkinPairList<Dim>::update(const std::vector<Vec<Dim>>& x, double radius, double skin, const DomainBox<Dim>& domain,
+                               const std::string& radiusName) {
+    const int n = static_cast<int>(x.size());
+    bool search = searchedAt_.size() != x.size() || searchedRadius_ != radius + skin;
+    if (!search) {
+        const double limit2 = 0.25 * skin * skin;
+        int moved = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved)
+        for (int a = 0; a < n; ++a)
+            if (domain.separation(x[a], searchedAt_[a]).squaredNorm() > limit2) moved = 1;
+        search = moved != 0;
+    }
+    if (search) {
+        list_.buildPairs(x, radius + skin, domain, radiusName);
+        searchedAt_ = x;
+        searchedRadius_ = radius + skin;
+        ++searches_;
+        return;
+    }
+#pragma omp parallel for schedule(dynamic, 256)
+    for (int a = 0; a < n; ++a) {
+        for (std::int64_t p = list_.offset[a]; p < list_.offset[a + 1]; ++p) {
+            list_.rab[p] = domain.separation(x[a], x[list_.neighbour[p]]);
+            list_.r[p] = list_.rab[p].norm();
+        }
+    }
+}
+
 template class NeighbourList<2>;
 template class NeighbourList<3>;
+template class SkinPairList<2>;
+template class SkinPairList<3>;
 
 }  // namespace spherule

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -88,6 +89,11 @@ public:
     // the pair count does not grow).
     void build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>& kernel, const DomainBox<Dim>& domain,
                double eta2);
+    // The pairs alone (neighbour, rab, r) within radius, for a pair force whose range is
+    // not the kernel's; W, gradW and F are left as they were. radiusName names the radius
+    // in errors.
+    void buildPairs(const std::vector<Vec<Dim>>& x, double radius, const DomainBox<Dim>& domain,
+                    const std::string& radiusName);
 
     std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
     std::size_t pairs() const { return neighbour.size(); }
@@ -110,9 +116,31 @@ private:
     std::vector<Vec<Dim>> sortedX_;    // positions in cell order, for locality of the search
 };
 
+// The pairs within a radius for a force with a range of its own, from a list searched at
+// radius + skin and searched again only when some particle has moved more than skin/2 since
+// (Verlet 1967); between searches only r_ab and |r_ab| of the listed pairs are recomputed.
+// Pairs beyond the radius stay listed: a loop over list() tests r itself. The pairs within
+// the radius, their order and their r_ab do not depend on when the list was searched.
+template <int Dim>
+class SkinPairList {
+public:
+    void update(const std::vector<Vec<Dim>>& x, double radius, double skin, const DomainBox<Dim>& domain,
+                const std::string& radiusName);
+    const NeighbourList<Dim>& list() const { return list_; }
+    long long searches() const { return searches_; }
+
+private:
+    NeighbourList<Dim> list_;
+    std::vector<Vec<Dim>> searchedAt_;  // positions at the last search
+    double searchedRadius_ = -1;
+    long long searches_ = 0;
+};
+
 extern template class CellList<2>;
 extern template class CellList<3>;
 extern template class NeighbourList<2>;
 extern template class NeighbourList<3>;
+extern template class SkinPairList<2>;
+extern template class SkinPairList<3>;
 
 }  // namespace spherule

@@ -136,5 +136,7 @@ spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.p
 # 0.958 / 0.849 at h = 2.5 dx, 0.999 / 0.757 at h = 3 dx; at R/dx 10 (h = 2 dx) 0.974 / 0.74.
 # h = 2.125 dx 0.886 / 1.10, h = 2.25 dx 0.993 / 0.800 (laplacian viscous operator there 0.982 /
 # 0.445): the period follows the lattice's shear moduli, which are not monotone in h (SPEC.md 8).
+# Now (tutorial: cutoffByDx 8, the pair force's own Verlet list beyond the kernel support, whose
+# lattice shear modulus is 0.2x that at H = 6 dx): period -1.09%, damping -12.5% (R/dx 20, t = 5.2).
+# ~140 s on one core.
 spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
-set_tests_properties(surfaceOscillatingDroplet PROPERTIES DISABLED TRUE)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "core/Format.hpp"
 #include "physics/CaseSettings.hpp"
@@ -9,13 +10,6 @@
 namespace spherule {
 
 namespace {
-double profileShape(PairProfile profile, double x)
-{
-    const double c = std::cos(1.5 * std::numbers::pi * x);
-    const double t = 1 - x * x;
-    return profile == PairProfile::cosine ? c : c * t * t;
-}
-
 // int_0^1 f(x) x^k dx by composite Simpson on 2000 panels (f is smooth on [0, 1]).
 double profileMoment(PairProfile profile, int k)
 {
@@ -25,7 +19,7 @@ double profileMoment(PairProfile profile, int k)
     for (int i = 0; i <= panels; ++i) {
         const double x = i * step;
         const double weight = (i == 0 || i == panels) ? 1 : (i % 2 ? 4 : 2);
-        sum += weight * profileShape(profile, x) * std::pow(x, k);
+        sum += weight * pairProfileShape(profile, x) * std::pow(x, k);
     }
     return sum * step / 3;
 }
@@ -54,10 +48,10 @@ double SurfaceProperties::liquidSolidRatio() const
     return 0.5 * (std::cos(theta) + 1.0);  // cos(theta) = 2 s_ls/s_ll - 1 (SPEC.md section 8)
 }
 
-SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double kernelSupport)
+SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double dx)
 {
     const Dictionary dict = readCaseDictionary(caseDir, "constant/surfaceProperties");
-    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff", "profile"});
+    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff", "cutoffByDx", "profile"});
     SurfaceProperties p;
     p.where = dict.where();
     p.profileGiven = dict.found("profile");
@@ -96,11 +90,12 @@ SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, do
     if (dict.found("cutoff")) {
         p.cutoff = dict.getScalar("cutoff", dim::length);
         if (!(*p.cutoff > 0)) throw dict.error("cutoff", "must be positive, got " + formatNumber(*p.cutoff));
-        // The pair force reuses the kernel's neighbour list (no second search per step).
-        if (*p.cutoff > kernelSupport * (1 + 1e-12))
-            throw dict.error("cutoff", "exceeds the kernel support radius " + formatNumber(kernelSupport) +
-                                           " m; the pairs come from the kernel's neighbour list: lower the "
-                                           "cutoff or raise hByDx in system/sphSchemes");
+    }
+    if (dict.found("cutoffByDx")) {
+        if (p.cutoff) throw dict.error("cutoffByDx", "give either cutoff (m) or cutoffByDx (H/dx), not both");
+        const double byDx = dict.getScalar("cutoffByDx", dim::none);
+        if (!(byDx > 0)) throw dict.error("cutoffByDx", "must be positive, got " + formatNumber(byDx));
+        p.cutoff = byDx * dx;
     }
     return p;
 }

@@ -3,7 +3,9 @@
 // cohesion of SPEC.md section 8, given as a physical sigma (N/m, calibrated to the pair
 // strength s) or as the raw s, the wetting of the solid (contact angle or s_ls/s_ll), the
 // solid-solid strength and the cutoff H. Read with located, dimension-checked errors.
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 
 #include "core/Error.hpp"
@@ -18,6 +20,13 @@ namespace spherule {
 // sigma/H at H/dx = 3, 4, 5, 6, 8); the drop then rings as an elastic solid and a viscous
 // one stalls before it is round. Tapered: 0.16, 0.03, 0.000, 0.000 at H/dx = 4, 5, 6, 8.
 enum class PairProfile { cosine, taperedCosine };
+
+inline double pairProfileShape(PairProfile profile, double x)
+{
+    const double c = std::cos(1.5 * std::numbers::pi * x);
+    const double t = 1 - x * x;
+    return profile == PairProfile::cosine ? c : c * t * t;
+}
 
 // sigma/(s n^2 H^(d+2)) and the interior cohesion pressure per sigma/H of a profile, by the
 // Kirkwood-Buff and virial integrals for a uniform number density n and a sharp interface:
@@ -38,7 +47,7 @@ struct SurfaceProperties {
     std::optional<double> contactAngle;  // degrees, in (0, 180)
     std::optional<double> sRatio;        // s_ls / s_ll
     double sSolidRatio = 1.0;            // s_ss / s_ll
-    std::optional<double> cutoff;        // H (m); default the kernel support radius
+    std::optional<double> cutoff;        // H (m), given or cutoffByDx dx; default the kernel support radius
     SourceLocation where;                // of the file
 
     // s_ls / s_ll: from sRatio, else from the contact angle, cos(theta) = 2 s_ls/s_ll - 1
@@ -46,9 +55,9 @@ struct SurfaceProperties {
     double liquidSolidRatio() const;
 };
 
-// Reads caseDir/constant/surfaceProperties (surfaceTension is on). The pairs come from the
-// kernel's neighbour list, so a cutoff beyond the kernel support radius is refused.
-SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double kernelSupport);
+// Reads caseDir/constant/surfaceProperties (surfaceTension is on); dx, the initial spacing,
+// turns cutoffByDx into the cutoff H.
+SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double dx);
 
 // SPEC.md section 8: sigma = C_d s n^2 H^(d+2), n = dx^-d, C_d of the profile. Returns sigma / s.
 double sigmaPerPairStrength(PairProfile profile, int dimension, double dx, double cutoff);

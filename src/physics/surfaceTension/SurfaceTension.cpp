@@ -19,7 +19,7 @@ constexpr int liquidPhase = 1;
 
 template <int Dim>
 SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
-    : properties_(readSurfaceProperties(sim.caseDir, sim.kernel.support()))
+    : properties_(readSurfaceProperties(sim.caseDir, sim.dx))
 {
     if (sim.physics.surfaceTension.options) sim.physics.surfaceTension.options->checkKeywords({});
     if (!sim.physics.flow.on)
@@ -32,6 +32,8 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
     muLiquid_ = flow.muLiquid;
 
     cutoff_ = properties_.cutoff ? *properties_.cutoff : sim.kernel.support();
+    ownPairs_ = cutoff_ > sim.kernel.support() * (1 + 1e-12);
+    skin_ = 0.5 * sim.dx;
     // SPEC.md section 8: sigma = C_d s n^2 H^(d+2) at the initial number density n = dx^-d.
     const double sigmaPerS = sigmaPerPairStrength(properties_.profile, Dim, sim.dx, cutoff_);
     constants_ = pairProfileConstants(properties_.profile, Dim);
@@ -83,15 +85,18 @@ template <int Dim>
 void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
 {
     Stopwatch watch;
-    const auto& nl = sim.neighbours;
+    if (ownPairs_) {
+        pairs_.update(sim.particles.positions(), cutoff_, skin_, sim.domain, "the surface-tension cutoff H plus dx/2");
+        searchSeconds_ += watch.seconds();
+    }
+    const auto& nl = ownPairs_ ? pairs_.list() : sim.neighbours;
     const auto& phase = sim.particles[sim.fields.phase];
     const auto& m = sim.particles[sim.fields.mass];
     auto& U = sim.particles[velocity_];
     const std::size_t n = U.size();
     const double H = cutoff_;
-    const double wave = 1.5 * std::numbers::pi / H;  // cos(3 pi r / (2 H))
-    const double inverseH2 = 1.0 / (H * H);
-    const bool tapered = properties_.profile == PairProfile::taperedCosine;
+    const double inverseH = 1.0 / H;
+    const PairProfile profile = properties_.profile;
     const bool fixedSolids = fixedSolids_;
     const auto strength = strength_;
 #pragma omp parallel for schedule(static)
@@ -103,9 +108,8 @@ void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
             const double r = nl.r[q];
             if (r > H || !(r > 0)) continue;  // coincident particles have no direction
             const int pb = phase[nl.neighbour[q]] == liquidPhase ? liquidPhase : solidPhase;
-            // SPEC.md section 8 (paper eq. 7, erratum 1: repulsive core); tapered: times (1 - r^2/H^2)^2.
-            const double taper = tapered ? (1 - r * r * inverseH2) * (1 - r * r * inverseH2) : 1.0;
-            F += (strength[pa][pb] * std::cos(wave * r) * taper / r) * nl.rab[q];
+            // SPEC.md section 8 (paper eq. 7, erratum 1: repulsive core)
+            F += (strength[pa][pb] * pairProfileShape(profile, r * inverseH) / r) * nl.rab[q];
         }
         U[a] += (dt / m[a]) * F;  // u* = u^n + dt F_a / m_a (SPEC.md section 5, step 1)
     }
@@ -118,7 +122,9 @@ std::string SurfaceTension<Dim>::timingSummary() const
 {
     std::ostringstream o;
     o << "  surfaceTension: pairwise force " << formatNumber(forceSeconds_, 4) << " s (" << steps_ << " steps, "
-      << formatNumber(steps_ > 0 ? 1e3 * forceSeconds_ / static_cast<double>(steps_) : 0.0, 4) << " ms each)\n";
+      << formatNumber(steps_ > 0 ? 1e3 * forceSeconds_ / static_cast<double>(steps_) : 0.0, 4) << " ms each"
+      << (ownPairs_ ? ", of which the pairs within H " + formatNumber(searchSeconds_, 4) + " s, " +
+                             std::to_string(pairs_.searches()) + " searches" : std::string()) << ")\n";
     return o.str();
 }
 
@@ -143,7 +149,8 @@ void SurfaceTension<Dim>::describe(Log& log) const
                   : std::string())
       << '\n';
     o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << formatNumber(cutoff_) << " m"
-      << (p.cutoff ? "" : " (the kernel support radius)") << '\n';
+      << (p.cutoff ? "" : " (the kernel support radius)")
+      << (ownPairs_ ? " (beyond the kernel support: a pair list of its own with a skin of dx/2)" : "") << '\n';
     o << "    s_ls             = " << formatNumber(strength_[liquidPhase][solidPhase]) << " (sRatio "
       << formatNumber(strength_[liquidPhase][solidPhase] / sLiquid_) << (p.sRatio ? ")" : " from the contact angle)") << '\n';
     o << "    contactAngle     " << (p.contactAngle ? "  " : "= ") << formatNumber(theta)

@@ -6,7 +6,8 @@
 // phases of the pair. In the `forces` hook, u* += dt F_a / m_a on every particle that moves
 // (liquid, and solids unless solidMotion fixed), before the viscous step, so that implicit
 // viscosity damps the capillary modes; the projection that follows balances the cohesion by
-// pressure. The pairs are those of the kernel's neighbour list (H <= support).
+// pressure. The pairs are those of the kernel's neighbour list when H <= support, else of a
+// list of the module's own (a Verlet list with a skin of dx/2).
 // Time step: the capillary limit of Morris (2000) and, with implicit viscosity, the
 // viscous-regime limit of Galusinski & Vigneaux (2008).
 #include <array>
@@ -57,6 +58,11 @@ private:
     double capillaryFactor_ = 0.25;
     std::array<double, 2> capillaryViscous_{};
     TimeStepLimit limit_;
+
+    bool ownPairs_ = false;  // H beyond the kernel support: the pairs come from pairs_
+    SkinPairList<Dim> pairs_;
+    double skin_ = 0;
+    double searchSeconds_ = 0;
 
     VectorField velocity_;
     double forceSeconds_ = 0;

@@ -275,6 +275,50 @@ TEST(NeighbourList, ParticlesInCellOrderGiveTheSameLists) {
     expectEqualsBruteForce<3>(reordered, kernel, box, 1e-8);
 }
 
+// A Verlet list with a skin: as the particles take small random steps (some across the
+// periodic faces), the pairs within the radius are those of brute force at every step, with
+// their r_ab, while the search runs far less often than once a step.
+template <int Dim>
+void expectSkinListFollowsMotion(const DomainBox<Dim>& box, unsigned seed) {
+    auto x = randomSet<Dim>(Dim == 2 ? 800 : 600, box, seed);
+    const double radius = Dim == 2 ? 0.12 : 0.2, skin = 0.02, stepLength = 0.0007;
+    std::mt19937 gen(seed + 100);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    SkinPairList<Dim> pairs;
+    const int steps = 40;
+    for (int step = 0; step < steps; ++step) {
+        pairs.update(x, radius, skin, box, "the test radius");
+        const NeighbourList<Dim>& list = pairs.list();
+        const int n = static_cast<int>(x.size());
+        for (int a = 0; a < n; ++a) {
+            std::vector<int> expected, found;
+            for (int b = 0; b < n; ++b)
+                if (b != a && box.separation(x[a], x[b]).norm() <= radius) expected.push_back(b);
+            for (std::int64_t p = list.offset[a]; p < list.offset[a + 1]; ++p) {
+                const int b = list.neighbour[p];
+                EXPECT_EQ((list.rab[p] - box.separation(x[a], x[b])).norm(), 0.0);
+                EXPECT_EQ(list.r[p], list.rab[p].norm());
+                if (list.r[p] <= radius) found.push_back(b);
+            }
+            ASSERT_EQ(found, expected) << "step " << step << ", particle " << a;
+        }
+        for (auto& p : x) {
+            for (int d = 0; d < Dim; ++d) p[d] += stepLength * normal(gen);
+            box.wrap(p);
+        }
+    }
+    EXPECT_GE(pairs.searches(), 2);
+    EXPECT_LE(pairs.searches(), steps / 4);
+}
+
+TEST(SkinPairList, FollowsRandomMotionOpen2D) { expectSkinListFollowsMotion<2>(makeBox<2>(1.0, {false, false}), 11); }
+
+TEST(SkinPairList, FollowsRandomMotionPeriodic2D) { expectSkinListFollowsMotion<2>(makeBox<2>(1.0, {true, true}), 12); }
+
+TEST(SkinPairList, FollowsRandomMotionPeriodic3D) {
+    expectSkinListFollowsMotion<3>(makeBox<3>(1.0, {true, false, true}), 13);
+}
+
 TEST(DomainBox, MinimumImageAndWrap) {
     DomainBox<3> box;
     box.min = Vec<3>(0, -1, 2);

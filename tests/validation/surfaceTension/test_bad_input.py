@@ -2,9 +2,10 @@
 as a small 2D drop. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, exit status 1,
 nothing written by the failing application: negative sigma, sigma with the wrong dimensions,
 negative raw s, a contact angle of 0 or 180 degrees (the range is open), an unknown keyword
-(the valid one suggested), a cutoff beyond the kernel support, surface tension with flow off,
-and surface tension on with no liquid particle (found when the solver reads the particles).
-A valid contact angle and raw s run to the end time."""
+(the valid one suggested), both cutoff and cutoffByDx, a negative cutoffByDx, surface tension
+with flow off, and surface tension on with no liquid particle (found when the solver reads the
+particles). A valid contact angle and raw s run to the end time, and so does a cutoff beyond the
+kernel support (the module's own pair list)."""
 import os
 import re
 import shutil
@@ -57,8 +58,11 @@ def main():
          located + r"contactAngle: must lie strictly between 0 and 180"),
         ("unknown keyword", [], (SURFACE, lambda t: re.sub(r"\nsigma(\s)", r"\nsigam\1", t)),
          located + r"sigam: unknown keyword \(did you mean sigma\?\)"),
-        ("cutoff too large", [(SURFACE, "cutoff", "[0 1 0 0 0 0 0] %.12g" % (10 * dx))], None,
-         located + r"cutoff: exceeds the kernel support radius"),
+        ("cutoff and cutoffByDx", [(SURFACE, "cutoff", "[0 1 0 0 0 0 0] %.12g" % (6 * dx)),
+                                   (SURFACE, "cutoffByDx", "8")], None,
+         located + r"cutoffByDx: give either cutoff \(m\) or cutoffByDx \(H/dx\), not both"),
+        ("negative cutoffByDx", [(SURFACE, "cutoffByDx", "-8")], None,
+         located + r"cutoffByDx: must be positive, got -8"),
         ("unknown profile", [(SURFACE, "profile", "gaussian")], None,
          located + r"profile: .*gaussian.*(taperedCosine|cosine)"),
         ("incremental pressure with density invariance",
@@ -79,10 +83,12 @@ def main():
         prepare(settings, edit)
         ok &= casekit.expect_located_error(case, label, pattern)
 
-    # Valid: a contact angle and the raw pair strength instead of sigma.
+    # Valid: a contact angle, the paper's profile, a cutoff beyond the kernel support and the raw
+    # pair strength instead of sigma.
     for label, settings, edit in [
         ("contact angle 60", [(SURFACE, "contactAngle", "60")], None),
         ("paper profile", [(SURFACE, "profile", "cosine")], None),
+        ("cutoffByDx 8", [(SURFACE, "cutoffByDx", "8")], None),
         ("raw s", [], (SURFACE, lambda t: re.sub(r"\nsigma\s[^\n]*", "\ns 0.2;", t))),
     ]:
         prepare(settings, edit)
