@@ -18,7 +18,9 @@ namespace spherule {
 // cutoff gives a lattice of particles a shear modulus of order sigma/H that does not vanish
 // under refinement (Cauchy-Born sums on a square lattice: +0.77, -0.73, -0.07, +0.39, -0.14
 // sigma/H at H/dx = 3, 4, 5, 6, 8); the drop then rings as an elastic solid and a viscous
-// one stalls before it is round. Tapered: 0.16, 0.03, 0.000, 0.000 at H/dx = 4, 5, 6, 8.
+// one stalls before it is round. Tapered: 0.16, 0.03, 0.000, 0.000 at H/dx = 4, 5, 6, 8; its pure
+// shear modulus falls only as (dx/H)^3 (-0.022, -0.0048 at H/dx = 6, 8: the force's finite value
+// at contact), which is why a cutoff beyond the kernel support is allowed (cutoffByDx).
 enum class PairProfile { cosine, taperedCosine };
 
 inline double pairProfileShape(PairProfile profile, double x)

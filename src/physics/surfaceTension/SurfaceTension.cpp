@@ -33,6 +33,7 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
 
     cutoff_ = properties_.cutoff ? *properties_.cutoff : sim.kernel.support();
     ownPairs_ = cutoff_ > sim.kernel.support() * (1 + 1e-12);
+    dx_ = sim.dx;
     skin_ = 0.5 * sim.dx;
     // SPEC.md section 8: sigma = C_d s n^2 H^(d+2) at the initial number density n = dx^-d.
     const double sigmaPerS = sigmaPerPairStrength(properties_.profile, Dim, sim.dx, cutoff_);
@@ -148,8 +149,8 @@ void SurfaceTension<Dim>::describe(Log& log) const
                         ", n = dx^-" + std::to_string(Dim) + ")"
                   : std::string())
       << '\n';
-    o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << formatNumber(cutoff_) << " m"
-      << (p.cutoff ? "" : " (the kernel support radius)")
+    o << "    cutoff (H)       " << (p.cutoff ? "  " : "= ") << formatNumber(cutoff_) << " m = "
+      << formatNumber(cutoff_ / dx_, 4) << " dx" << (p.cutoff ? "" : " (the kernel support radius)")
       << (ownPairs_ ? " (beyond the kernel support: a pair list of its own with a skin of dx/2)" : "") << '\n';
     o << "    s_ls             = " << formatNumber(strength_[liquidPhase][solidPhase]) << " (sRatio "
       << formatNumber(strength_[liquidPhase][solidPhase] / sLiquid_) << (p.sRatio ? ")" : " from the contact angle)") << '\n';

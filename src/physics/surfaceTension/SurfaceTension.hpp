@@ -46,6 +46,7 @@ private:
     PairProfileConstants constants_{};
     double cutoff_ = 0;   // H
     double h_ = 0;        // kernel smoothing length
+    double dx_ = 0;       // initial particle spacing
     double sigma_ = 0;
     double sLiquid_ = 0;  // s_ll
     // s_ab by (phase_a, phase_b), 0 solid, 1 liquid.
