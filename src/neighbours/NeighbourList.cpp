@@ -128,18 +128,17 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& x, const Kernel<Dim>
 template <int Dim>
 void NeighbourList<Dim>::buildPairs(const std::vector<Vec<Dim>>& x, double radius, const DomainBox<Dim>& domain,
                                     const std::string& radiusName) {
-    const double support = radius;
-    const double support2 = squaredCutoff(support);
+    const double radius2 = squaredCutoff(radius);
     // Minimum image finds one image per pair: a period shorter than two radii would
     // need several images of the same neighbour.
     for (int d = 0; d < Dim; ++d) {
-        if (domain.periodic[d] && domain.max[d] - domain.min[d] < 2 * support)
+        if (domain.periodic[d] && domain.max[d] - domain.min[d] < 2 * radius)
             throw Error("neighbour list: periodic length " + std::to_string(domain.max[d] - domain.min[d]) +
                         " along axis " + std::to_string(d) + " is shorter than twice " + radiusName + " (" +
-                        std::to_string(2 * support) + ")");
+                        std::to_string(2 * radius) + ")");
     }
 
-    cellList.build(x, support, domain);
+    cellList.build(x, radius, domain);
     const int n = static_cast<int>(x.size());
     const std::vector<int>& cellStart = cellList.cellStart;
     const std::vector<int>& sorted = cellList.particleInCell;
@@ -161,7 +160,7 @@ void NeighbourList<Dim>::buildPairs(const std::vector<Vec<Dim>>& x, double radiu
         forEachAdjacentCell<Dim>(cellList, cellList.cellOfParticle[a], [&](int other) {
             for (int kb = cellStart[other]; kb < cellStart[other + 1]; ++kb) {
                 if (sorted[kb] == a) continue;
-                if (domain.separation(xa, sortedX_[kb]).squaredNorm() < support2) ++count;
+                if (domain.separation(xa, sortedX_[kb]).squaredNorm() < radius2) ++count;
             }
         });
         rowCount_[a] = count;
@@ -186,7 +185,7 @@ void NeighbourList<Dim>::buildPairs(const std::vector<Vec<Dim>>& x, double radiu
                 const int b = sorted[kb];
                 if (b == a) continue;
                 const Vec<Dim> d = domain.separation(xa, sortedX_[kb]);
-                if (d.squaredNorm() < support2) {
+                if (d.squaredNorm() < radius2) {
                     neighbour[slot] = b;
                     rab[slot] = d;
                     ++slot;
