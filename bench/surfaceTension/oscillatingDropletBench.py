@@ -27,13 +27,15 @@ prediction, no accuracy: a shortened run would not cover the two periods the fit
 the solver stops (non-zero exit) is recorded with the solver's diagnosis, not raised.
 
     /usr/bin/python3 bench/surfaceTension/oscillatingDropletBench.py [--resolutions 10,20,30]
-        [--cutoffs 6,8,10] [--merge CSV:H] [--max-run-seconds 600] [--probe-steps 100] [--out DIR]
-        [--keep-cases] [--replot]
+        [--cutoffs 6,8,10] [--merge CSV:H] [--adopt CASE] [--max-run-seconds 600] [--probe-steps 100]
+        [--out DIR] [--keep-cases] [--replot]
 
 --cutoffs sets the pair-force cutoff H/dx (surfaceProperties cutoffByDx) of every run, one series
 each (the solver choice the chart compares; default the tutorial's own). --merge adds the rows of
 an earlier run of this bench whose csv has no cutoff column, at the given H/dx, to the table and
-chart (their measurements unchanged; the txt says which rows came from where).
+chart (their measurements unchanged; the txt says which rows came from where). --adopt measures a
+case directory this bench ran before and kept (or whose run outlived its bench) instead of running
+it again: R/dx and H/dx from its dictionaries, time to solution from its log, elapsed not known.
 
 R/dx 40 is available (--resolutions 10,20,30,40) but expensive. Needs the build's bin directory
 (SPHERULE_BUILD, default build/). Writes DIR/oscillatingDroplet.csv, .png (errors against R/dx;
@@ -49,8 +51,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.dont_write_bytecode = True  # no __pycache__ beside the benches
-from viscousRelaxationBench import (add_note, casekit, fmt, parse_and_start, read_csv, run,  # noqa: E402
-                                    stop_after, write_results)
+from viscousRelaxationBench import (add_note, casekit, fmt, parse_and_start, read_csv, read_log,  # noqa: E402
+                                    run, stop_after, write_results)
 
 TUTORIAL = "surfaceTension/oscillatingDroplet"
 oscillation = casekit.plot_module(TUTORIAL).oscillation
@@ -115,6 +117,24 @@ def measure(args, root, r_by_dx, cutoff):
     add_fit(row, case)
     if not args.keep_cases:
         shutil.rmtree(case, ignore_errors=True)
+    return report(row)
+
+
+def adopt(case):
+    """The row of a finished case of this bench, measured without running it."""
+    r_by_dx = 1.0 / casekit.get_number(case, "system/particleDict", "spacing")
+    cutoff = casekit.get_number(case, "constant/surfaceProperties", "cutoffByDx")
+    row = dict(cutoff_by_dx=cutoff, R_by_dx=round(r_by_dx, 6), note="adopted: %s, run earlier" % case)
+    result = read_log(case, None)
+    end = casekit.get_number(case, "system/controlDict", "endTime")
+    row["end_time"] = end
+    if not result["steps"] or abs(result["time"] - end) > 1e-9 * end:
+        return failed(row, dict(result, failure="did not reach endTime %g (time %g)" % (end, result["time"])))
+    row.update(status="full", particles=result["particles"], R_by_dx_measured=math.sqrt(result["particles"] / math.pi),
+               dt=result["time"] / result["steps"], binding_limit=result["limit"], steps=result["steps"],
+               seconds_per_step=result["seconds"] / result["steps"], time_to_solution_s=result["seconds"],
+               final_u_max=result["u_max"])
+    add_fit(row, case)
     return report(row)
 
 
@@ -265,12 +285,15 @@ def main():
     parser.add_argument("--cutoffs", default="", help="pair cutoffs H/dx, one series each (default the tutorial's)")
     parser.add_argument("--merge", action="append", default=[], metavar="CSV:H",
                         help="rows of an earlier run of this bench without a cutoff column, at H/dx = H")
+    parser.add_argument("--adopt", action="append", default=[], metavar="CASE",
+                        help="measure this finished case of the bench instead of running it")
     started = parse_and_start(parser, "oscillatingDroplet", plot)
     if started is None:
         return 0
     args, paths, start, root = started
     cutoffs = [float(x) for x in args.cutoffs.split(",") if x] or [tutorial_cutoff()]
     rows = [measure(args, root, float(x), cutoff) for cutoff in cutoffs for x in args.resolutions.split(",") if x]
+    rows += [adopt(case) for case in args.adopt]
     merged = []
     for spec in args.merge:
         path, cutoff = spec.rsplit(":", 1)

@@ -90,15 +90,20 @@ def stop_after(case, steps):
 
 
 def run(case):
-    """Runs the Allrun; what its log says: steps, time reached, solver seconds, dt and limit,
-    |u|max, the failure diagnosis (None if it ended), the elapsed seconds."""
+    """Runs the Allrun (no time limit: a bench run takes what it takes); what its log says:
+    steps, time reached, solver seconds, dt and limit, |u|max, the failure diagnosis (None if it
+    ended), the elapsed seconds."""
     start = time.perf_counter()
     failure = None
     try:
-        casekit.run_allrun(case)
+        casekit.run_allrun(case, timeout=None)
     except RuntimeError as error:  # a non-zero exit: keep the diagnosis, the bench goes on
         failure = ([line for line in str(error).splitlines() if line.strip()] or ["Allrun failed"])[-1]
-    elapsed = time.perf_counter() - start
+    return read_log(case, time.perf_counter() - start, failure)
+
+
+def read_log(case, elapsed, failure=None):
+    """What a run's log.spherule says (see run); elapsed is recorded as given."""
     path = os.path.join(case, "log.spherule")
     log = open(path).read() if os.path.isfile(path) else ""
     progress = re.findall(r"\nTime = %s  step ([0-9]+)  dt %s \(([A-Za-z]+).*?\|u\|max %s  wall %s s"

@@ -122,9 +122,10 @@ def clear_results(case):
             shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)
 
 
-def run_allrun(case, check=True):
-    """Runs the case's Allrun; on failure shows the end of every log."""
-    result = run(["bash", "./Allrun"], cwd=case, check=False)
+def run_allrun(case, check=True, timeout=1800):
+    """Runs the case's Allrun (timeout in seconds, None for none); on failure shows the end of
+    every log."""
+    result = run(["bash", "./Allrun"], cwd=case, check=False, timeout=timeout)
     if check and result.returncode != 0:
         logs = ""
         for f in sorted(os.listdir(case)):
