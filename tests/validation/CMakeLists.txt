@@ -112,7 +112,11 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # the disc rounds (1.002 / 0.965 / 0.927 / 0.885 / 0.839 over t = 0-2 / ... / 8-10: the lattice's
 # shear stiffness). Label long (./Alltest -long): ~10 min for the two runs on one core.
 # With the rotational pressure update (the default since; SPEC.md 5): 0.9154, halving dt 0.03%.
+# Now (tutorial: cutoffByDx 8, SPEC.md 8): 0.9545 of sigma/(mu R) at R/dx 20 (the rate falling
+# 0.995 -> 0.921 over t = 0-10; at R/dx 40, a bench, 0.9594). The two runs take ~11 min on an
+# idle core, so the time limit is 30 min.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py long)
+set_tests_properties(surfaceViscousRelaxation PROPERTIES TIMEOUT 1800)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
 # H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 12 = 22 mu R/sigma, densityInvariance 0.1,
 # tapered profile): within 10 degrees of 120 / 90 / 60 for s_ls/s_ll = 0.25 / 0.5 / 0.75.
