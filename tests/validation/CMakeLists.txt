@@ -113,7 +113,7 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # shear stiffness). Label long (./Alltest -long): ~10 min for the two runs on one core.
 # With the rotational pressure update (the default since; SPEC.md 5): 0.9154, halving dt 0.03%.
 # Now (tutorial: cutoffByDx 8, SPEC.md 8): 0.9545 of sigma/(mu R) at R/dx 20 (the rate falling
-# 0.995 -> 0.921 over t = 0-10; at R/dx 40, a bench, 0.9594). The two runs take ~11 min on an
+# 0.995 -> 0.921 over t = 0-10; halving dt 0.01%; at R/dx 40, a bench, 0.9594). The two runs take ~11 min on an
 # idle core, so the time limit is 30 min.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py long)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES TIMEOUT 1800)
