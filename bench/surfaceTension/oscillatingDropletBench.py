@@ -111,10 +111,7 @@ def measure(args, root, r_by_dx, cutoff):
     result = run(case)
     if result["failure"] or not result["steps"]:
         return failed(row, result)
-    row.update(status="full", particles=result["particles"], dt=result["time"] / result["steps"],
-               binding_limit=result["limit"], steps=result["steps"], seconds_per_step=result["seconds"] / result["steps"],
-               time_to_solution_s=result["seconds"], elapsed_s=result["elapsed"], final_u_max=result["u_max"])
-    add_fit(row, case)
+    record_full_run(row, result, case)
     if not args.keep_cases:
         shutil.rmtree(case, ignore_errors=True)
     return report(row)
@@ -130,12 +127,17 @@ def adopt(case):
     row["end_time"] = end
     if not result["steps"] or abs(result["time"] - end) > 1e-9 * end:
         return failed(row, dict(result, failure="did not reach endTime %g (time %g)" % (end, result["time"])))
+    record_full_run(row, result, case)
+    return report(row)
+
+
+def record_full_run(row, result, case):
+    """A run that reached its end time: what its log says (see run), and the fit."""
     row.update(status="full", particles=result["particles"], R_by_dx_measured=math.sqrt(result["particles"] / math.pi),
                dt=result["time"] / result["steps"], binding_limit=result["limit"], steps=result["steps"],
                seconds_per_step=result["seconds"] / result["steps"], time_to_solution_s=result["seconds"],
-               final_u_max=result["u_max"])
+               elapsed_s=result["elapsed"], final_u_max=result["u_max"])
     add_fit(row, case)
-    return report(row)
 
 
 def add_fit(row, case):

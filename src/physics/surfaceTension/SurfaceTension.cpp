@@ -34,7 +34,6 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
     cutoff_ = properties_.cutoff ? *properties_.cutoff : sim.kernel.support();
     ownPairs_ = cutoff_ > sim.kernel.support() * (1 + 1e-12);
     dx_ = sim.dx;
-    skin_ = 0.5 * sim.dx;
     // SPEC.md section 8: sigma = C_d s n^2 H^(d+2) at the initial number density n = dx^-d.
     const double sigmaPerS = sigmaPerPairStrength(properties_.profile, Dim, sim.dx, cutoff_);
     constants_ = pairProfileConstants(properties_.profile, Dim);
@@ -87,7 +86,7 @@ void SurfaceTension<Dim>::forces(Simulation<Dim>& sim, double dt)
 {
     Stopwatch watch;
     if (ownPairs_) {
-        pairs_.update(sim.particles.positions(), cutoff_, skin_, sim.domain, "the surface-tension cutoff H plus dx/2");
+        pairs_.update(sim.particles.positions(), cutoff_, skinByDx_ * dx_, sim.domain, "the surface-tension cutoff H plus dx/2");
         searchSeconds_ += watch.seconds();
     }
     const auto& nl = ownPairs_ ? pairs_.list() : sim.neighbours;

@@ -62,7 +62,7 @@ private:
 
     bool ownPairs_ = false;  // H beyond the kernel support: the pairs come from pairs_
     SkinPairList<Dim> pairs_;
-    double skin_ = 0;
+    static constexpr double skinByDx_ = 0.5;  // the Verlet skin of pairs_, per initial spacing
     double searchSeconds_ = 0;
 
     VectorField velocity_;
