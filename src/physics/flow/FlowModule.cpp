@@ -223,7 +223,7 @@ void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
 {
     auto& U = sim.particles[velocity_];
     try {
-        viscous_.step(sim, U, dt);  // u** from u*: the forces are on the right-hand side (SPEC.md 6)
+        viscous_.step(sim, U, oldVelocity_, dt);  // u** from u*: the forces are on the right-hand side (SPEC.md 6)
     } catch (const Error& e) {
         throw NumericalFailure("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt),
                                suspects(sim, dt));

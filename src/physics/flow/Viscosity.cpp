@@ -66,42 +66,39 @@ void Viscosity<Dim>::update(const Simulation<Dim>& sim, const std::vector<double
 }
 
 template <int Dim>
-void Viscosity<Dim>::step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
+void Viscosity<Dim>::step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart,
+                          double dt)
 {
     solved_ = false;
     if (!active_) return;  // mu = 0: u* = u^n exactly
     if (settings_.viscosity == ViscosityScheme::explicitEuler)
-        explicitStep(sim, U, dt);
+        explicitStep(sim, U, uStart, dt);
     else
         implicitStep(sim, U, dt);
 }
 
-// Forward Euler of paper eq. 8 (or the momentum-conserving form).
+// Forward Euler of paper eq. 8 (or the momentum-conserving form): u** = u* + dt (operator)(u^n)/m.
 template <int Dim>
-void Viscosity<Dim>::explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
+void Viscosity<Dim>::explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U,
+                                  const std::vector<Vec<Dim>>& uStart, double dt)
 {
     Stopwatch watch;
     const auto& nl = sim.neighbours;
     const std::size_t n = U.size();
     const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
-    next_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
-        if (fixed_[a]) {
-            next_[a] = U[a];
-            continue;
-        }
+        if (fixed_[a]) continue;
         Vec<Dim> force = Vec<Dim>::Zero();
         for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
-            const Vec<Dim> uab = U[a] - U[nl.neighbour[p]];
+            const Vec<Dim> uab = uStart[a] - uStart[nl.neighbour[p]];
             if (laplacian)
                 force += coefficient_[p] * uab;
             else
                 force += coefficient_[p] * nl.rab[p].dot(uab) * nl.rab[p];
         }
-        next_[a] = U[a] + (dt / mass_[a]) * force;
+        U[a] += (dt / mass_[a]) * force;
     }
-    U.swap(next_);
     assemblySeconds_ += watch.seconds();
 }
 

@@ -8,7 +8,11 @@
 //       (zero for rigid rotation; conserves linear and angular momentum).
 // Implicit: backward Euler, m_a u*_a/dt - (operator)(u*) = m_a u^n_a/dt: one SPD matrix for
 // all components (laplacian) or one SPD block system of size Dim N (momentumConserving).
-// Explicit: forward Euler with the Gershgorin limit of the assembled operator.
+// Explicit: forward Euler with the Gershgorin limit of the assembled operator, the operator on
+// u^n: u* += dt (operator)(u^n)/m_a. On u* (forces included) it would filter the forces by
+// (1 + dt L): the pair force's particle-scale part by up to -1 at the limit (measured, S3 disc
+// R/dx 10: rate 1.135 of the theory at factor 1, 1.053 at 0.5), and with incrementalPressure it
+// filters dt grad p^n as well, which grows a mode at factor 0.95 and above (SPEC.md 6).
 // Free surface: missing neighbours left out (homogeneous Neumann). Fixed solid particles are
 // Dirichlet rows u = 0 (no-slip walls).
 #include <memory>
@@ -33,8 +37,9 @@ public:
     double gershgorinDeltaT() const { return gershgorinDeltaT_; }
     bool active() const { return active_; }  // some pair has mu_ab > 0
 
-    // u := u* (in place). Without viscosity an exact no-op.
-    void step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+    // U := u** from U = u* (in place); the explicit scheme takes its viscous term from
+    // uStart = u^n. Without viscosity an exact no-op.
+    void step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart, double dt);
 
     bool solvedThisStep() const { return solved_; }
     const SolveReport& lastReport() const { return report_; }
@@ -45,7 +50,8 @@ public:
     std::string method() const { return solver_ ? solver_->method() : std::string("none"); }
 
 private:
-    void explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+    void explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart,
+                      double dt);
     void implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
 
     FlowSettings settings_;
@@ -58,7 +64,6 @@ private:
 
     PairMatrix matrix_;
     Eigen::VectorXd rhs_, x_;
-    std::vector<Vec<Dim>> next_;
     SolveReport report_;
     bool solved_ = false;
     double assemblySeconds_ = 0, solveSeconds_ = 0;

@@ -59,7 +59,7 @@ struct Lattice {
         viscosity.update(sim, std::vector<double>(n, 1.0), std::vector<char>(n, 0));
         std::vector<Vec<2>> U(n), before(n);
         for (std::size_t a = 0; a < n; ++a) before[a] = U[a] = u(sim.particles.positions()[a]);
-        viscosity.step(sim, U, 1.0);
+        viscosity.step(sim, U, before, 1.0);
         for (std::size_t a = 0; a < n; ++a) U[a] -= before[a];
         return U;
     }
@@ -163,6 +163,39 @@ TEST(ViscousOperator, MomentumConservingExactForRigidRotationAndLinearShear)
         }
     }
     EXPECT_GT(interior, 0);
+}
+
+// Forward Euler takes the viscous term from u^n, not from u* = u^n + dt f: a force added before
+// the step must pass through it unchanged. Here a particle-scale force (a checkerboard, the
+// pair force's noise) on a smooth u^n: u** - u* must be the operator of u^n alone. Taken on u*,
+// the checkerboard's part would come out multiplied by 1 + dt lambda, ~ -1 near the limit.
+TEST(ViscousOperator, ExplicitStepAppliesTheOperatorToTheStartVelocity)
+{
+    Lattice lattice(25, KernelType::quintic, 1.0, true);
+    const Field u = [](const Vec<2>& x) -> Vec<2> { return Vec<2>(std::sin(2 * pi * x.y()), 0.0); };
+    for (ViscousOperator op : {ViscousOperator::laplacian, ViscousOperator::momentumConserving}) {
+        const auto expected = lattice.apply(op, u);
+        FlowSettings settings;
+        settings.viscosity = ViscosityScheme::explicitEuler;
+        settings.viscousOperator = op;
+        Viscosity<2> viscosity(settings);
+        const std::size_t n = lattice.sim.particles.size();
+        viscosity.update(lattice.sim, std::vector<double>(n, 1.0), std::vector<char>(n, 0));
+        const double dt = 0.5 * viscosity.gershgorinDeltaT();
+        std::vector<Vec<2>> start(n), U(n), forced(n);
+        double scale = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+            start[a] = u(lattice.sim.particles.positions()[a]);
+            const int i = static_cast<int>(a) / 25, j = static_cast<int>(a) % 25;
+            forced[a] = U[a] = start[a] + Vec<2>((i + j) % 2 ? 0.1 : -0.1, 0.0);
+            scale = std::max(scale, dt * expected[a].norm());
+        }
+        viscosity.step(lattice.sim, U, start, dt);
+        double error = 0;
+        for (std::size_t a = 0; a < n; ++a) error = std::max(error, (U[a] - forced[a] - dt * expected[a]).norm());
+        EXPECT_LT(error, 1e-12 * (scale + 0.1)) << static_cast<int>(op);
+        EXPECT_GT(scale, 1e-6);
+    }
 }
 
 }  // namespace
