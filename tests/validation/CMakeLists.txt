@@ -116,6 +116,10 @@ spherule_python_test(surfaceBadInput surfaceTension/test_bad_input.py validation
 # 0.995 -> 0.921 over t = 0-10; halving dt 0.01%; at R/dx 40, a bench, 0.9594). The two runs take ~11 min on an
 # idle core, so the time limit is 30 min.
 spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxation.py long)
+# F4 on the S3 disc (R/dx 10, t = 0-0.3, explicit viscosity): factor 1 right, the largest stable
+# timeStep.viscous by bisection in [1, 4], every run right or stopped (no silent failure), 1.5x the
+# first unstable factor stopped by the energy check of the explicit step (SPEC.md 6).
+spherule_python_test(surfaceExplicitViscosity surfaceTension/test_explicit_viscosity.py validation)
 set_tests_properties(surfaceViscousRelaxation PROPERTIES TIMEOUT 1800)
 # S4 contact angle, 2D (tutorial surfaceTension/sessileDroplet: 14 x 14 liquid block, R/dx = 11,
 # H = 4 dx, fixed wall 6 rows thick, Oh = 1.3, t = 12 = 22 mu R/sigma, densityInvariance 0.1,

@@ -228,6 +228,18 @@ void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
         throw NumericalFailure("flow: the viscous solve failed: " + std::string(e.what()) + "; " + diagnosis(dt),
                                suspects(sim, dt));
     }
+    // Beyond its true stability limit forward Euler grows the operator's top modes; the lattice
+    // scrambles, the force limit then caps dt and a run can go on without ever becoming
+    // non-finite (S3 disc at timeStep.viscous 3: |u|max ~5 against 0.003). The energy check
+    // (Viscosity.hpp) cannot fire within the limit, so it stops the run at the start.
+    if (viscous_.consecutiveEnergyGains() >= unstableViscousSteps)
+        throw NumericalFailure("flow: blow-up: the explicit viscous step added kinetic energy in " +
+                                   std::to_string(unstableViscousSteps) + " steps in a row (dt S/2D = " +
+                                   formatNumber(viscous_.lastEnergyRatio()) +
+                                   " > 1: dt is beyond 2/lambda_max of the viscous operator); lower timeStep.viscous"
+                                   " in system/sphSchemes (now " + formatNumber(factors_.viscous) +
+                                   ") or set flow { viscosity implicit; }; " + diagnosis(dt),
+                               suspects(sim, dt));
 }
 
 template <int Dim>
@@ -442,6 +454,9 @@ std::string FlowModule<Dim>::timingSummary() const
       << formatNumber(viscous_.assemblySeconds(), 4) << " s, U solve " << formatNumber(viscous_.solveSeconds(), 4) << " s ("
       << viscous_.solves() << " solves, " << each(viscous_.iterations(), viscous_.solves()) << " iterations each, "
       << viscous_.method() << ")\n";
+    if (settings_.viscosity == ViscosityScheme::explicitEuler)
+        o << "        explicit viscous step: largest dt S/2D " << formatNumber(viscous_.maxEnergyRatio(), 3)
+          << " (a lower bound of dt / (2/lambda_max), the true stability limit)\n";
     o << "        p assembly " << formatNumber(pressure_.assemblySeconds(), 4) << " s, p preconditioner "
       << formatNumber(pressure_.computeSeconds(), 4) << " s, p solve " << formatNumber(pressure_.solveSeconds(), 4) << " s ("
       << pressure_.solves() << " solves, " << each(pressure_.iterations(), pressure_.solves())

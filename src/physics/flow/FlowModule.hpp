@@ -72,6 +72,10 @@ private:
     void computeShift(const Simulation<Dim>& sim, double dt);
     void updateMotionLimits(const std::vector<Vec<Dim>>& U, double dt);
 
+    // Steps in a row an explicit viscous step may add energy before the run stops (a single
+    // one could be a transient of a marginal dt; within the limit none ever does).
+    static constexpr int unstableViscousSteps = 10;
+
     FlowSettings settings_;
     TimeStepFactors factors_;
     double h_ = 0;

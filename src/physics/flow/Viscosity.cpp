@@ -1,5 +1,6 @@
 #include "physics/flow/Viscosity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -86,7 +87,8 @@ void Viscosity<Dim>::explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
     const auto& nl = sim.neighbours;
     const std::size_t n = U.size();
     const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
-#pragma omp parallel for schedule(static)
+    double dissipation = 0, forceNorm = 0, energy = 0;
+#pragma omp parallel for schedule(static) reduction(+ : dissipation, forceNorm, energy)
     for (std::size_t a = 0; a < n; ++a) {
         if (fixed_[a]) continue;
         Vec<Dim> force = Vec<Dim>::Zero();
@@ -98,7 +100,15 @@ void Viscosity<Dim>::explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
                 force += coefficient_[p] * nl.rab[p].dot(uab) * nl.rab[p];
         }
         U[a] += (dt / mass_[a]) * force;
+        dissipation -= uStart[a].dot(force);
+        forceNorm += force.squaredNorm() / mass_[a];
+        energy += 0.5 * mass_[a] * uStart[a].squaredNorm();
     }
+    // The energy the step added, dt (dt S/2 - D); counted as a gain only above round-off.
+    const double gain = dt * (0.5 * dt * forceNorm - dissipation);
+    lastEnergyRatio_ = dissipation > 0 ? 0.5 * dt * forceNorm / dissipation : 0.0;
+    maxEnergyRatio_ = std::max(maxEnergyRatio_, lastEnergyRatio_);
+    consecutiveGains_ = gain > 1e-10 * energy && lastEnergyRatio_ > 1 ? consecutiveGains_ + 1 : 0;
     assemblySeconds_ += watch.seconds();
 }
 

@@ -41,6 +41,15 @@ public:
     // uStart = u^n. Without viscosity an exact no-op.
     void step(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart, double dt);
 
+    // The explicit step's energy check. Its kinetic-energy change is dt (dt S/2 - D), with
+    // D = -sum_a u_a . f_a >= 0 the dissipation and S = sum_a |f_a|^2/m_a (f = operator(u^n));
+    // ratio = dt S/(2 D) <= dt lambda_max/2, so within the true stability limit 2/lambda_max
+    // the step never adds energy (L is symmetric negative semi-definite in the mass norm).
+    // ratio > 1 proves dt beyond that limit.
+    double lastEnergyRatio() const { return lastEnergyRatio_; }
+    double maxEnergyRatio() const { return maxEnergyRatio_; }
+    int consecutiveEnergyGains() const { return consecutiveGains_; }  // steps in a row that added energy
+
     bool solvedThisStep() const { return solved_; }
     const SolveReport& lastReport() const { return report_; }
     double assemblySeconds() const { return assemblySeconds_; }
@@ -61,6 +70,8 @@ private:
     std::vector<char> fixed_;
     bool active_ = false;
     double gershgorinDeltaT_ = 0;
+    double lastEnergyRatio_ = 0, maxEnergyRatio_ = 0;
+    int consecutiveGains_ = 0;
 
     PairMatrix matrix_;
     Eigen::VectorXd rhs_, x_;

@@ -7,7 +7,10 @@
            plus the Int64 point field `offending`, 1 exactly for the particles with a non-finite
            coordinate, U or p, or, when the collapsed cfl limit stopped the run first (every
            value finite), for those whose |u| stands out (at least half the largest and 10x the
-           median, else the fastest; at least one); the
+           median, else the fastest; at least one), or, when the explicit step's energy check
+           stopped it first (the viscous step added kinetic energy 10 steps in a row, its ratio
+           dt S/2D above 1), for at least those whose |u| stands out (the ones whose change in
+           the step stands out as well: u^n is not in the snapshot); the
            message names the file and that count; the
            .pvd lists exactly the time directories written, all before the failure and finite.
            A restart from the latest time (startFrom latestTime) fails again and changes no file
@@ -95,6 +98,14 @@ def blow_up():
         check(np.array_equal(offending, bad),
               "offending = 1 for exactly the %d particles with a non-finite position, U or p (flagged %d)"
               % (bad.sum(), offending.sum()))
+    elif "added kinetic energy" in message:
+        fastest = standing_out(mesh)
+        ratio = re.search(r"dt S/2D = (\S+) > 1", message)
+        check(ratio is not None and float(ratio.group(1)) > 1 and offending.sum() >= 1
+              and not (fastest & ~offending).any(),
+              "the energy check stopped the run with every value finite (%s): offending = 1 for the %d particles "
+              "whose |u| stands out and %d more (flagged %d)"
+              % (ratio.group(0) if ratio else "no ratio", fastest.sum(), (offending & ~fastest).sum(), offending.sum()))
     else:
         fastest = standing_out(mesh)
         check("collapsed" in message and offending.sum() >= 1 and np.array_equal(offending, fastest),
