@@ -232,14 +232,19 @@ void FlowModule<Dim>::viscosity(Simulation<Dim>& sim, double dt)
     // scrambles, the force limit then caps dt and a run can go on without ever becoming
     // non-finite (S3 disc at timeStep.viscous 3: |u|max ~5 against 0.003). The energy check
     // (Viscosity.hpp) cannot fire within the limit, so it stops the run at the start.
-    if (viscous_.consecutiveEnergyGains() >= unstableViscousSteps)
+    if (viscous_.consecutiveEnergyGains() >= unstableViscousSteps) {
+        // A fixed dt beyond the Gershgorin limit is the user's deltaT, else the factor let it through.
+        const std::string remedy = exceededViscous_.steps > 0
+                                       ? "lower deltaT in system/controlDict"
+                                       : "lower timeStep.viscous in system/sphSchemes (now " +
+                                             formatNumber(factors_.viscous) + ")";
         throw NumericalFailure("flow: blow-up: the explicit viscous step added kinetic energy in " +
                                    std::to_string(unstableViscousSteps) + " steps in a row (dt S/2D = " +
                                    formatNumber(viscous_.lastEnergyRatio()) +
-                                   " > 1: dt is beyond 2/lambda_max of the viscous operator); lower timeStep.viscous"
-                                   " in system/sphSchemes (now " + formatNumber(factors_.viscous) +
-                                   ") or set flow { viscosity implicit; }; " + diagnosis(dt),
+                                   " > 1: dt is beyond 2/lambda_max of the viscous operator); " + remedy +
+                                   " or set flow { viscosity implicit; }; " + diagnosis(dt),
                                suspects(sim, dt));
+    }
 }
 
 template <int Dim>
