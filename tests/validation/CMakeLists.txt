@@ -148,3 +148,7 @@ spherule_python_test(surfaceSessileDroplet surfaceTension/test_sessile_droplet.p
 # lattice shear modulus is 0.2x that at H = 6 dx): period -1.09%, damping -12.5% (R/dx 20, t = 5.2).
 # ~140 s on one core.
 spherule_python_test(surfaceOscillatingDroplet surfaceTension/test_oscillating_droplet.py validation)
+
+# Every model at once (tutorial rounding/meltingGrain): energy balance to 1e-6, melting only,
+# momentum kept, a rounding time, the area kept, overdamped rounding after melting.
+spherule_python_test(roundingMeltingGrain rounding/test_melting_grain.py validation)

@@ -16,6 +16,7 @@ import numpy as np
 
 PROJECT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(PROJECT, "etc", "python"))
+import spheruleDat  # noqa: E402
 import spheruleVtu  # noqa: E402  (meshio, without its raw-appended offset mix-up)
 
 
@@ -180,18 +181,7 @@ def field_data(mesh, name):
     return float(np.asarray(mesh.field_data[name]).ravel()[0])
 
 
-def read_dat(path):
-    """Columns of a function-object .dat file as a dict of numpy arrays."""
-    with open(path) as fh:
-        header = None
-        rows = []
-        for line in fh:
-            if line.startswith("#"):
-                header = line[1:].split()
-            elif line.strip():
-                rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return {name: data[:, i] for i, name in enumerate(header)}
+read_dat = spheruleDat.read_dat  # columns of a function-object .dat file
 
 
 class Checks:

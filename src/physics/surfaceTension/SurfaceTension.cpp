@@ -75,10 +75,13 @@ void SurfaceTension<Dim>::initialise(Simulation<Dim>& sim)
     const auto& phase = sim.particles[sim.fields.phase];
     bool anyLiquid = false;
     for (const auto p : phase) anyLiquid = anyLiquid || p == liquidPhase;
-    if (!anyLiquid)
+    // A grain that melts from the surface in starts all solid: with phase change the liquid
+    // (and the force) come later. Without it no pair would ever feel surface tension.
+    if (!anyLiquid && !sim.physics.phaseChange.on)
         throw Error(sim.physics.where, "surfaceTension",
-                    "surface tension is on but no particle is liquid (set `phase liquid` on a region of "
-                    "system/particleDict, or surfaceTension off)");
+                    "surface tension is on but no particle is liquid and phaseChange is off (set `phase liquid` "
+                    "on a region of system/particleDict, phaseChange on for a solid that melts, or "
+                    "surfaceTension off)");
 }
 
 template <int Dim>

@@ -3,7 +3,7 @@ as a small 2D drop. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, 
 nothing written by the failing application: negative sigma, sigma with the wrong dimensions,
 negative raw s, a contact angle of 0 or 180 degrees (the range is open), an unknown keyword
 (the valid one suggested), both cutoff and cutoffByDx, a negative cutoffByDx, surface tension
-with flow off, and surface tension on with no liquid particle (found when the solver reads the
+with flow off, and surface tension on with no liquid particle and phase change off (found when the solver reads the
 particles). A valid contact angle and raw s run to the end time, and so does a cutoff beyond the
 kernel support (the module's own pair list)."""
 import os

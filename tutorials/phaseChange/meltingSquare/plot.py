@@ -118,14 +118,10 @@ def integrals(case):
     path = os.path.join(case, "postProcessing", "integrals", "0", "integrals.dat")
     if not os.path.exists(path):
         return None
-    header, rows = None, []
-    for line in open(path):
-        if line.startswith("#"):
-            header = line[1:].split()
-        elif line.strip():
-            rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return {name: data[:, i] for i, name in enumerate(header)}
+    sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+    import spheruleDat  # noqa: E402
+    return spheruleDat.read_dat(path)
 
 
 def main(case="."):

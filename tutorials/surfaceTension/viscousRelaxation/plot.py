@@ -12,6 +12,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+from spheruleDat import read_dat  # noqa: E402
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
 
@@ -30,18 +33,9 @@ def decay(case):
     dx = float(re.search(r"spacing \(dx\)\s+([0-9.eE+-]+)", log).group(1))
     n = int(re.search(r"particles\s+=\s*([0-9]+)", log).group(1))
     R = math.sqrt(n * dx * dx / math.pi)
-    path = os.path.join(case, "postProcessing", "shape", "0", "shape.dat")
-    with open(path) as fh:
-        header = None
-        rows = []
-        for line in fh:
-            if line.startswith("#"):
-                header = line[1:].split()
-            elif line.strip():
-                rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    t = data[:, [c.lower() for c in header].index("time")]
-    deformation = data[:, header.index("aspectRatio")] - 1
+    shape = read_dat(os.path.join(case, "postProcessing", "shape", "0", "shape.dat"))
+    t = shape["Time"]
+    deformation = shape["aspectRatio"] - 1
     # Fit over the part after the start-up (the first tenth of the run: the stadium's higher
     # modes decay 2x and more faster than n = 2).
     window = t >= 0.1 * t[-1]
