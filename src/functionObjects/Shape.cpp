@@ -129,26 +129,13 @@ std::vector<std::string> Shape<Dim>::columns()
     return c;
 }
 
-// The instrument's own kernel, quintic h = dx with the free-surface band of 1.5 dx, whatever the
-// case's: its accuracy is the one measured (tests/unit/functionObjects, CASES.md), and a case's
-// wider kernel smooths the surface more (the melting grain's disc at h = 2 dx, R/dx 11: a
-// perimeter 3.3% short, a circularity of 1.07).
-template <int Dim>
-SphGeometry<Dim> instrumentGeometry(const SphGeometry<Dim>& caseGeometry)
-{
-    const double dx = caseGeometry.dx;
-    SphGeometry<Dim> g{Kernel<Dim>(KernelType::quintic, dx), dx, 1e-4 * dx * dx, FreeSurfaceSettings{0.9, 1.5 * dx},
-                       caseGeometry.domain, caseGeometry.phaseActive};
-    return g;
-}
-
 template <int Dim>
 Shape<Dim>::Shape(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                   const ParticleSet<Dim>& particles, const SphGeometry<Dim>& geometry)
     : FunctionObject<Dim>(std::move(name), dict),
       mass_(*particles.findScalar("m")),
       density_(*particles.findScalar("rho")),
-      measure_(instrumentGeometry(geometry)),
+      measure_(geometry),
       out_(file, columns())
 {
     dict.checkKeywords({"type", "writeControl", "writeInterval", "select", "perBody"});

@@ -15,8 +15,6 @@
 //              SPEC.md section 4, over all particles b: only the boundary against the ambient
 //              counts); the perimeter in 2D
 //   sphericity  2D circularity 4 pi A/P^2; 3D pi^(1/3) (6V)^(2/3)/S; 1 for a disc/ball; 0 when S = 0
-// The function object measures with a kernel of its own, quintic h = dx (band 1.5 dx), not the
-// case's: the accuracy it was validated with (tests/unit/functionObjects).
 #include <optional>
 #include <vector>
 
