@@ -54,29 +54,23 @@ def measure(root, side, end_time, threshold):
 
 
 def richardson(dxs, values):
-    """(t_inf, p) from the three finest (dx descending order not assumed), or (None, None)."""
+    """(t_inf, p) of v = t_inf + c dx^p through the three finest points (any refinement
+    ratios: p by bisection in [0.1, 6]), or (None, None)."""
     pairs = sorted((d, v) for d, v in zip(dxs, values) if v is not None)[:3]
-    if len(pairs) < 3:
+    if len(pairs) < 3 or pairs[0][1] == pairs[1][1]:
         return None, None
     (d1, v1), (d2, v2), (d3, v3) = pairs  # d1 finest
-    r12, r23 = d2 / d1, d3 / d2
-    if abs(r12 - r23) > 1e-6 * r12:
-        # unequal ratios: solve v = t + c d^p by bisection on p
-        def f(p):
-            c = (v2 - v1) / (d2 ** p - d1 ** p)
-            return v3 - (v1 + c * (d3 ** p - d1 ** p))
-        lo, hi = 0.1, 6.0
-        if f(lo) * f(hi) > 0:
-            return None, None
-        for _ in range(200):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
-        p = 0.5 * (lo + hi)
-    else:
-        ratio = (v3 - v2) / (v2 - v1) if v2 != v1 else None
-        if ratio is None or ratio <= 0:
-            return None, None
-        p = math.log(ratio) / math.log(r12)
+
+    def misfit(p):
+        c = (v2 - v1) / (d2 ** p - d1 ** p)
+        return v3 - (v1 + c * (d3 ** p - d1 ** p))
+    lo, hi = 0.1, 6.0
+    if misfit(lo) * misfit(hi) > 0:
+        return None, None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if misfit(lo) * misfit(mid) > 0 else (lo, mid)
+    p = 0.5 * (lo + hi)
     c = (v2 - v1) / (d2 ** p - d1 ** p)
     return v1 - c * d1 ** p, p
 

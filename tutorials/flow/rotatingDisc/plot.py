@@ -8,12 +8,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-
-
-def read(path):
-    with open(path) as fh:
-        header = [l for l in fh if l.startswith("#")][-1][1:].split()
-    return dict(zip(header, np.loadtxt(path).T))
+sys.path.insert(0, os.path.join(os.environ.get("SPHERULE_ETC") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc"), "python"))
+from spheruleDat import read_dat as read  # noqa: E402
 
 
 case = os.path.dirname(os.path.abspath(__file__)) if len(sys.argv) < 2 else sys.argv[1]
