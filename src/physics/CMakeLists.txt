@@ -11,7 +11,14 @@ add_library(spherule_physics
     flow/PairMatrix.cpp
     flow/Viscosity.cpp
     flow/PressureProjection.cpp
-    flow/FlowModule.cpp
+    flow/FlowGuard.cpp
+    flow/FlowState.cpp
+    flow/SolidMotionStep.cpp
+    flow/ProjectionStep.cpp
+    flow/BodyForce.cpp
+    flow/ViscousStep.cpp
+    flow/ParticleShifting.cpp
+    flow/AdvectionStep.cpp
     flow/RigidBodies.cpp
     surfaceTension/SurfaceProperties.cpp
     surfaceTension/SurfaceTension.cpp
