@@ -4,9 +4,13 @@ add_library(spherule_physics
     Modules.cpp
     StateIO.cpp
     heatConduction/ThermalProperties.cpp
+    heatConduction/LatentHeatModel.cpp
+    heatConduction/SensibleHeat.cpp
     heatConduction/HeatConduction.cpp
     phaseChange/MeltingCurve.cpp
     phaseChange/PhaseChange.cpp
+    phaseChange/EffectiveCapacity.cpp
+    phaseChange/Enthalpy.cpp
     flow/FlowSettings.cpp
     flow/PairMatrix.cpp
     flow/Viscosity.cpp

@@ -2,7 +2,6 @@
 
 #include "physics/flow/FlowModule.hpp"
 #include "physics/heatConduction/HeatConduction.hpp"
-#include "physics/phaseChange/PhaseChange.hpp"
 #include "physics/surfaceTension/SurfaceTension.hpp"
 
 namespace spherule {
@@ -13,12 +12,8 @@ std::vector<std::unique_ptr<PhysicsModule<Dim>>> createModules(const Simulation<
     std::vector<std::unique_ptr<PhysicsModule<Dim>>> modules;
     const PhysicsProperties& p = sim.physics;
     if (p.phaseChange.on && !p.heatTransfer.on) throw Error(p.where, "phaseChange", "phase change needs heatTransfer on");
-    if (p.heatTransfer.on) {
-        auto heat = std::make_unique<HeatConduction<Dim>>(sim);
-        // Phase change goes first: its capacity (preStep) feeds heat, its phase hook follows it.
-        if (p.phaseChange.on) modules.push_back(std::make_unique<PhaseChange<Dim>>(sim, *heat));
-        modules.push_back(std::move(heat));
-    }
+    // Phase change is the latent-heat strategy of heat conduction (LatentHeatModel), not a module.
+    if (p.heatTransfer.on) modules.push_back(std::make_unique<HeatConduction<Dim>>(sim));
     if (p.flow.on) modules.push_back(std::make_unique<FlowModule<Dim>>(sim));  // gravity included
     // After flow: surface tension adds to the U that flow owns (forces hook, SPEC.md 8).
     if (p.surfaceTension.on) {

@@ -8,6 +8,7 @@
 
 #include "core/Format.hpp"
 #include "io/Dictionary.hpp"
+#include "physics/phaseChange/PhaseChange.hpp"
 
 namespace spherule {
 
@@ -38,13 +39,13 @@ HeatConduction<Dim>::HeatConduction(const Simulation<Dim>& sim)
     : options_(readHeatTransferOptions(sim.physics.heatTransfer)),
       properties_(readThermalProperties(sim.caseDir, options_.freeSurface)),
       solverSettings_(readHeatSolverSettings(sim.caseDir)),
-      phaseChangeOn_(sim.physics.phaseChange.on),
       neighboursMayChange_(sim.physics.flow.on),
       timeStepFactor_(sim.schemes.timeStep.heat),
       referenceSumF_(sim.freeSurface.referenceSumF()),
       dx_(sim.dx)
 {
     if (options_.scheme == HeatScheme::implicitEuler) solver_ = LinearSolver::create("T", solverSettings_);
+    latentHeat_ = createLatentHeatModel(sim, options_, properties_);
 }
 
 template <int Dim>
@@ -53,10 +54,12 @@ HeatConduction<Dim>::~HeatConduction() = default;
 template <int Dim>
 void HeatConduction<Dim>::registerFields(Simulation<Dim>& sim)
 {
+    // The latent-heat model's state fields come first in the output.
+    latentHeat_->registerFields(sim);
     temperature_ = sim.particles.addScalar("T");
     // Per-particle capacity: volumeIntegrate's thermal energy sum m C T; written only when
     // phase change makes it vary beyond the phase's constant.
-    capacity_ = sim.particles.addScalar("C", 0.0, phaseChangeOn_);
+    capacity_ = sim.particles.addScalar("C", 0.0, latentHeat_->capacityVaries());
     // Cumulative heat (J) that entered through the free surface at each particle.
     surfaceHeat_ = sim.particles.addScalar("surfaceHeat");
 }
@@ -71,6 +74,8 @@ bool HeatConduction<Dim>::phasesChanged(const Simulation<Dim>& sim) const
 template <int Dim>
 void HeatConduction<Dim>::initialise(Simulation<Dim>& sim)
 {
+    // C and the latent-heat state of the initial temperatures, before the operator uses C.
+    latentHeat_->initialise(sim, *this);
     const auto& T = sim.particles[temperature_];
     for (std::size_t a = 0; a < T.size(); ++a)
         if (!std::isfinite(T[a]))
@@ -93,7 +98,7 @@ void HeatConduction<Dim>::rebuildWeights(Simulation<Dim>& sim)
     const auto& nl = sim.neighbours;
     const auto& V = sim.volume;
     const std::size_t n = P.size();
-    auto& C = sim.particles[capacity_];
+    const auto& C = sim.particles[capacity_];
 
     conductivity_.resize(n);
     rhoC_.resize(n);
@@ -109,8 +114,6 @@ void HeatConduction<Dim>::rebuildWeights(Simulation<Dim>& sim)
     for (std::size_t a = 0; a < n; ++a) {
         const PhaseThermal& props = properties_.phase(phase[a]);
         conductivity_[a] = props.k;
-        // With phase change the capacity field belongs to the phase-change module.
-        if (!phaseChangeOn_) C[a] = props.C;
         rhoC_[a] = rho[a] * C[a];
         maxDiffusivity_ = std::max(maxDiffusivity_, props.k / rhoC_[a]);
     }
@@ -187,10 +190,12 @@ void HeatConduction<Dim>::updateGershgorin()
 template <int Dim>
 void HeatConduction<Dim>::preStep(Simulation<Dim>& sim)
 {
+    latentHeat_->capacity(sim, *this);
+    const bool capacityVaries = latentHeat_->capacityVaries();
     const bool rebuild = !weightsBuilt_ || neighboursMayChange_ || phasesChanged(sim);
     if (rebuild) rebuildWeights(sim);
-    if (phaseChangeOn_) {
-        // The capacity may follow latent heat: refresh rho C.
+    if (capacityVaries) {
+        // The capacity follows latent heat: refresh rho C.
         const auto& C = sim.particles[capacity_];
         const auto& rho = sim.particles[sim.fields.density];
         for (std::size_t a = 0; a < rhoC_.size(); ++a) rhoC_[a] = rho[a] * C[a];
@@ -200,25 +205,42 @@ void HeatConduction<Dim>::preStep(Simulation<Dim>& sim)
     if (radiation || !valuesValid_) updateSurfaceCoefficients(sim.particles[temperature_]);
     if (radiation) valuesValid_ = false;
     // The bound changes only with the operator: weights, capacity or the radiation diagonal.
-    if (options_.scheme == HeatScheme::explicitEuler && (rebuild || phaseChangeOn_ || radiation)) updateGershgorin();
+    if (options_.scheme == HeatScheme::explicitEuler && (rebuild || capacityVaries || radiation)) updateGershgorin();
     solvedThisStep_ = false;
 }
 
+// The latent-heat model's limit (latentBand) wins a tie, as it did as a module of its own
+// listed ahead of heat conduction.
 template <int Dim>
-TimeStepLimit HeatConduction<Dim>::maxDeltaT(const Simulation<Dim>&) const
+TimeStepLimit HeatConduction<Dim>::maxDeltaT(const Simulation<Dim>& sim) const
 {
-    if (options_.scheme == HeatScheme::implicitEuler) return {};
-    return {timeStepFactor_ * gershgorinDeltaT_, "heat"};
+    TimeStepLimit limit = latentHeat_->maxDeltaT(sim);
+    if (options_.scheme == HeatScheme::implicitEuler) return limit;
+    const TimeStepLimit conduction{timeStepFactor_ * gershgorinDeltaT_, "heat"};
+    if (conduction.value < limit.value) limit = conduction;
+    return limit;
 }
 
 template <int Dim>
 void HeatConduction<Dim>::heat(Simulation<Dim>& sim, double dt)
 {
-    if (updateDelegated_) return;
+    latentHeat_->updateTemperature(sim, *this, dt);
+}
+
+template <int Dim>
+void HeatConduction<Dim>::conductionStep(Simulation<Dim>& sim, double dt)
+{
     if (options_.scheme == HeatScheme::explicitEuler)
         explicitStep(sim, dt);
     else
         implicitStep(sim, dt);
+}
+
+// After flow's advect: the phase flips where T crossed Tm (phase change on).
+template <int Dim>
+void HeatConduction<Dim>::phase(Simulation<Dim>& sim)
+{
+    latentHeat_->phase(sim, *this);
 }
 
 // Forward Euler, one CSR sweep over the precomputed weights (paper eq. 13):
@@ -399,8 +421,10 @@ SolveReport HeatConduction<Dim>::solveBackwardEuler(Simulation<Dim>& sim, double
 template <int Dim>
 std::string HeatConduction<Dim>::progress() const
 {
-    if (!solvedThisStep_) return {};
+    const std::string latent = latentHeat_->progress();
+    if (!solvedThisStep_) return latent;
     std::ostringstream o;
+    if (!latent.empty()) o << latent << "  ";
     o << "T: " << lastReport_.iterations << " it, res " << std::setprecision(3) << lastReport_.residual;
     return o.str();
 }
@@ -409,6 +433,7 @@ template <int Dim>
 std::string HeatConduction<Dim>::timingSummary() const
 {
     std::ostringstream o;
+    o << latentHeat_->timingSummary();
     o << "  heat: weights/assembly " << formatNumber(assemblySeconds_, 4) << " s, update " << formatNumber(updateSeconds_, 4) << " s";
     if (options_.scheme == HeatScheme::implicitEuler)
         o << ", solve " << formatNumber(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << formatNumber(computeSeconds_, 4)
@@ -422,6 +447,7 @@ std::string HeatConduction<Dim>::timingSummary() const
 template <int Dim>
 void HeatConduction<Dim>::describe(Log& log) const
 {
+    latentHeat_->describe(log);  // phase change printed ahead of heat transfer, as always
     const ThermalProperties& p = properties_;
     std::ostringstream o;
     o << "  heatTransfer         { scheme " << heatSchemeName(options_.scheme) << "; freeSurface "

@@ -3,13 +3,16 @@
 // operator with the harmonic-mean conductivity, and at the free surface either the
 // kernel-deficiency Dirichlet term (ambient T0, k0) or a Robin flux (convection and
 // radiation through the surface delta). Forward Euler with the Gershgorin limit of the
-// assembled operator, or backward Euler through the linear-solver framework.
+// assembled operator, or backward Euler through the linear-solver framework. The latent heat
+// of melting is a strategy this module owns (LatentHeatModel: SensibleHeat without phase
+// change, EffectiveCapacity or Enthalpy with it), called at fixed points of its step.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
 #include "physics/PhysicsModule.hpp"
+#include "physics/heatConduction/LatentHeatModel.hpp"
 #include "physics/heatConduction/ThermalProperties.hpp"
 
 namespace spherule {
@@ -17,8 +20,9 @@ namespace spherule {
 template <int Dim>
 class HeatConduction : public PhysicsModule<Dim> {
 public:
-    // Reads the heatTransfer options, constant/thermophysicalProperties and (implicit) the
-    // `T` sub-dictionary of system/sphSolution; every input error is thrown here.
+    // Reads the heatTransfer options, constant/thermophysicalProperties, (implicit) the `T`
+    // sub-dictionary of system/sphSolution and the phaseChange options that choose the
+    // latent-heat model; every input error is thrown here.
     explicit HeatConduction(const Simulation<Dim>& sim);
     ~HeatConduction() override;
 
@@ -29,6 +33,7 @@ public:
     void preStep(Simulation<Dim>& sim) override;
     TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const override;
     void heat(Simulation<Dim>& sim, double dt) override;
+    void phase(Simulation<Dim>& sim) override;
     std::string progress() const override;
     std::string timingSummary() const override;
 
@@ -37,10 +42,12 @@ public:
     double gershgorinDeltaT() const { return gershgorinDeltaT_; }
     const HeatTransferOptions& options() const { return options_; }
     const ThermalProperties& properties() const { return properties_; }
+    ScalarField temperatureField() const { return temperature_; }
+    ScalarField capacityField() const { return capacity_; }
 
-    // Hooks for the enthalpy model of phase change (SPEC.md section 4), which then owns the
-    // update of T: after delegateUpdate() the heat hook of this module does nothing.
-    void delegateUpdate() { updateDelegated_ = true; }
+    // What the latent-heat models build on (SPEC.md section 4).
+    // T^{n+1} on the capacity field C: forward Euler (paper eq. 13) or backward Euler.
+    void conductionStep(Simulation<Dim>& sim, double dt);
     // power_a = sum_b w_ab (T_a - T_b) - delta_a (alpha_a T_a + beta_a) (W/m^3) on the current
     // operator at temperatures T; with dt > 0 adds dt V_a times the surface part to surfaceHeat.
     void conductionPower(Simulation<Dim>& sim, const std::vector<double>& T, double dt, std::vector<double>& power);
@@ -68,8 +75,7 @@ private:
     HeatTransferOptions options_;
     ThermalProperties properties_;
     LinearSolverSettings solverSettings_;
-    bool phaseChangeOn_ = false;
-    bool updateDelegated_ = false;  // the enthalpy model updates T (SPEC.md section 4)
+    std::unique_ptr<LatentHeatModel<Dim>> latentHeat_;
     bool neighboursMayChange_ = false;  // flow moves particles: rebuild weights every step
     double timeStepFactor_ = 1.0;
     double referenceSumF_ = 0;  // K_ref

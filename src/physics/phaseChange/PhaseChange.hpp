@@ -1,12 +1,17 @@
 #pragma once
 // Latent heat of melting (SPEC.md section 4): the effective-capacity model of the paper
-// (eq. 14-15) or the enthalpy model, on top of the heat-conduction module. Registered before
-// heat conduction so that its preStep (capacity) runs first and its phase hook after heat.
+// (eq. 14-15, EffectiveCapacity) or the enthalpy model (Enthalpy), each a latent-heat
+// strategy that the heat-conduction module owns and calls at fixed points of its step
+// (physics/heatConduction/LatentHeatModel.hpp). This file: the `phaseChange` options, what
+// both models share (the melting curve, the state fields, the settings block) and the choice
+// of strategy.
+#include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
-#include "physics/PhysicsModule.hpp"
-#include "physics/heatConduction/HeatConduction.hpp"
+#include "physics/heatConduction/LatentHeatModel.hpp"
+#include "physics/heatConduction/ThermalProperties.hpp"
 #include "physics/phaseChange/MeltingCurve.hpp"
 
 namespace spherule {
@@ -29,57 +34,66 @@ struct PhaseChangeOptions {
 
 PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange);
 
+// The latent-heat strategy of the case's heat conduction: SensibleHeat with phase change
+// off, else the model `phaseChange` names. Throws the phase-change input errors.
 template <int Dim>
-class PhaseChange : public PhysicsModule<Dim> {
-public:
-    // `heat` is the case's heat-conduction module (phase change needs heat transfer on).
-    PhaseChange(const Simulation<Dim>& sim, HeatConduction<Dim>& heat);
+std::unique_ptr<LatentHeatModel<Dim>> createLatentHeatModel(const Simulation<Dim>& sim,
+                                                            const HeatTransferOptions& heatOptions,
+                                                            const ThermalProperties& properties);
 
-    std::string name() const override { return "phaseChange"; }
+// What the two melting models share: the melting curve of thermophysicalProperties, the
+// fields liquidFraction, latentEnergy and sensibleEnergy, the phase flip, the settings block.
+template <int Dim>
+class PhaseChange : public LatentHeatModel<Dim> {
+public:
+    bool capacityVaries() const override { return true; }
     void registerFields(Simulation<Dim>& sim) override;
-    void initialise(Simulation<Dim>& sim) override;
     void describe(Log& log) const override;
-    void preStep(Simulation<Dim>& sim) override;
-    TimeStepLimit maxDeltaT(const Simulation<Dim>& sim) const override;
-    void heat(Simulation<Dim>& sim, double dt) override;
-    void phase(Simulation<Dim>& sim) override;
-    std::string progress() const override;
     std::string timingSummary() const override;
 
     const MeltingCurve& curve() const { return curve_; }
 
-private:
-    // C = C_m + L_a in the band, L_a = L sum_b V_b W_T(T_b - Tm) W_ab (paper eq. 14-15).
-    void updateEffectiveCapacity(Simulation<Dim>& sim);
-    // The current heating rate |dT/dt| per particle, for the latentBand limit.
-    void updateHeatingRate(Simulation<Dim>& sim);
-    // phase flips where T crosses Tm; liquidFraction, latentEnergy, sensibleEnergy from T.
-    void updateStateFields(Simulation<Dim>& sim);
-    void explicitEnthalpyStep(Simulation<Dim>& sim, double dt);
-    void implicitEnthalpyStep(Simulation<Dim>& sim, double dt);
+protected:
+    PhaseChange(const PhaseChangeOptions& options, const ThermalProperties& properties);
+
+    // Takes heat conduction's T and C and warns when Tm lies outside the initial temperatures
+    // and T0 (nothing will melt or freeze).
+    void initialiseFields(Simulation<Dim>& sim, HeatConduction<Dim>& heat);
+    // phase flips where T crosses Tm; liquidFraction f = fraction(a, T_a), latentEnergy m L f,
+    // sensibleEnergy m sensibleEnthalpy(a, T_a, f).
+    template <class Fraction, class SensibleEnthalpy>
+    void updateStateFields(Simulation<Dim>& sim, Fraction fraction, SensibleEnthalpy sensibleEnthalpy);
+    // The model's own lines of the settings block, between the melting band and the Stefan number.
+    virtual void describeModel(std::ostream& o) const = 0;
+    // Appended to the timing line "phaseChange: <s> s".
+    virtual std::string timingDetails() const { return {}; }
 
     PhaseChangeOptions options_;
-    HeatConduction<Dim>& heat_;
     MeltingCurve curve_;
-    double latentBandFactor_ = 0.5;
-    double maxGrowth_ = 1.2;
-    bool implicitHeat_ = false;
-    bool particlesMove_ = false;
-
+    double T0_ = 0;  // ambient temperature (K)
+    SourceLocation where_;  // of constant/thermophysicalProperties
     ScalarField temperature_, capacity_, liquidFraction_, latentEnergy_, sensibleEnergy_;
-
-    std::vector<double> enthalpy_;  // H per unit mass (enthalpy model)
-    std::vector<double> heatingRate_, power_, bandWeight_;
-    std::vector<double> Hn_, Hk_, Tk_, Capp_, Tstart_, Tsolution_;
-    bool rateKnown_ = false;
-    double lastDeltaT_ = 0;
-
-    int lastIterations_ = 0;
-    double lastChange_ = 0;
-    bool iteratedThisStep_ = false;
-    long long picardSteps_ = 0, picardIterations_ = 0, unconverged_ = 0;
     double seconds_ = 0;
 };
+
+template <int Dim>
+template <class Fraction, class SensibleEnthalpy>
+void PhaseChange<Dim>::updateStateFields(Simulation<Dim>& sim, Fraction fraction, SensibleEnthalpy sensibleEnthalpy)
+{
+    const auto& T = sim.particles[temperature_];
+    const auto& m = sim.particles[sim.fields.mass];
+    auto& phase = sim.particles[sim.fields.phase];
+    auto& f = sim.particles[liquidFraction_];
+    auto& latent = sim.particles[latentEnergy_];
+    auto& sensible = sim.particles[sensibleEnergy_];
+    for (std::size_t a = 0; a < T.size(); ++a) {
+        if (T[a] > curve_.Tm) phase[a] = 1;
+        else if (T[a] < curve_.Tm) phase[a] = 0;
+        f[a] = fraction(a, T[a]);
+        latent[a] = m[a] * curve_.L * f[a];
+        sensible[a] = m[a] * sensibleEnthalpy(a, T[a], f[a]);
+    }
+}
 
 extern template class PhaseChange<2>;
 extern template class PhaseChange<3>;
