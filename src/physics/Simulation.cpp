@@ -1,5 +1,7 @@
 #include "physics/Simulation.hpp"
 
+#include "particles/FieldNames.hpp"
+
 namespace spherule {
 
 namespace {
@@ -30,12 +32,12 @@ Simulation<Dim>::Simulation(std::filesystem::path caseDir_, PhysicsProperties ph
 template <int Dim>
 void Simulation<Dim>::registerStandardFields()
 {
-    fields.mass = particles.addScalar("m");
-    fields.density = particles.addScalar("rho");
-    fields.smoothingLength = particles.addScalar("h");
-    fields.freeSurface = particles.addScalar("freeSurface");
-    fields.deficiency = particles.addScalar("deficiency");
-    fields.phase = particles.addInt("phase");
+    fields.mass = particles.addScalar(fieldName::mass);
+    fields.density = particles.addScalar(fieldName::density);
+    fields.smoothingLength = particles.addScalar(fieldName::smoothingLength);
+    fields.freeSurface = particles.addScalar(fieldName::freeSurface);
+    fields.deficiency = particles.addScalar(fieldName::deficiency);
+    fields.phase = particles.addInt(fieldName::phase);
 }
 
 template <int Dim>

@@ -8,6 +8,7 @@
 
 #include "core/Format.hpp"
 #include "io/Dictionary.hpp"
+#include "particles/FieldNames.hpp"
 #include "physics/phaseChange/PhaseChange.hpp"
 
 namespace spherule {
@@ -56,12 +57,12 @@ void HeatConduction<Dim>::registerFields(Simulation<Dim>& sim)
 {
     // The latent-heat model's state fields come first in the output.
     latentHeat_->registerFields(sim);
-    temperature_ = sim.particles.addScalar("T");
+    temperature_ = sim.particles.addScalar(fieldName::temperature);
     // Per-particle capacity: volumeIntegrate's thermal energy sum m C T; written only when
     // phase change makes it vary beyond the phase's constant.
-    capacity_ = sim.particles.addScalar("C", 0.0, latentHeat_->capacityVaries());
+    capacity_ = sim.particles.addScalar(fieldName::capacity, 0.0, latentHeat_->capacityVaries());
     // Cumulative heat (J) that entered through the free surface at each particle.
-    surfaceHeat_ = sim.particles.addScalar("surfaceHeat");
+    surfaceHeat_ = sim.particles.addScalar(fieldName::surfaceHeat);
 }
 
 template <int Dim>

@@ -6,6 +6,7 @@
 
 #include "core/Format.hpp"
 #include "io/Dictionary.hpp"
+#include "particles/FieldNames.hpp"
 #include "physics/heatConduction/HeatConduction.hpp"
 #include "physics/heatConduction/SensibleHeat.hpp"
 #include "physics/phaseChange/EffectiveCapacity.hpp"
@@ -63,9 +64,9 @@ PhaseChange<Dim>::PhaseChange(const PhaseChangeOptions& options, const ThermalPr
 template <int Dim>
 void PhaseChange<Dim>::registerFields(Simulation<Dim>& sim)
 {
-    liquidFraction_ = sim.particles.addScalar("liquidFraction");
-    latentEnergy_ = sim.particles.addScalar("latentEnergy");      // m L f (J)
-    sensibleEnergy_ = sim.particles.addScalar("sensibleEnergy");  // m H_sensible(T) (J)
+    liquidFraction_ = sim.particles.addScalar(fieldName::liquidFraction);
+    latentEnergy_ = sim.particles.addScalar(fieldName::latentEnergy);      // m L f (J)
+    sensibleEnergy_ = sim.particles.addScalar(fieldName::sensibleEnergy);  // m H_sensible(T) (J)
 }
 
 template <int Dim>
