@@ -1,6 +1,7 @@
 # One target per concern; dependencies point down only (ARCHITECTURE.md).
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(time)
 add_subdirectory(kernels)
 add_subdirectory(particles)
 add_subdirectory(neighbours)

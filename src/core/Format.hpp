@@ -1,5 +1,7 @@
 #pragma once
 // Numbers as the log and the error messages print them.
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -12,6 +14,19 @@ inline std::string formatNumber(double v, int precision = 6)
     std::ostringstream s;
     s << std::setprecision(precision) << v;
     return s.str();
+}
+
+// The shortest %g text that reads back as the same double (settings echoed in messages and
+// in the log's settings block, so that they read back exactly).
+inline std::string formatShortest(double value)
+{
+    char buffer[64];
+    for (int precision = 1; precision < 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+        if (std::strtod(buffer, nullptr) == value) return buffer;
+    }
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    return buffer;
 }
 
 }  // namespace spherule

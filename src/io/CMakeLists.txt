@@ -7,8 +7,9 @@ add_library(spherule_io
     VtkIO.cpp
     FailureSnapshot.cpp
     DatWriter.cpp
-    Time.cpp
     TimeControls.cpp
+    TimeDirectories.cpp
+    FileWatcher.cpp
     Arguments.cpp
 )
 target_link_libraries(spherule_io

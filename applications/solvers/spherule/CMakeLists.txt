@@ -1,2 +1,2 @@
 add_executable(spherule spherule.cpp SolverLoop.cpp)
-target_link_libraries(spherule PRIVATE spherule_physics spherule_functionObjects)
+target_link_libraries(spherule PRIVATE spherule_physics spherule_functionObjects spherule_time)

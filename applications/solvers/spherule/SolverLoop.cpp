@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "core/Format.hpp"
+#include "core/StopSignals.hpp"
 #include "io/FailureSnapshot.hpp"
+#include "io/TimeDirectories.hpp"
 #include "kernels/LatticeSums.hpp"
 #include "physics/Modules.hpp"
 
@@ -28,7 +30,7 @@ SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsP
     const DomainSettings domain = readDomain(caseDir);
     readDensities(caseDir);  // checked here too: the particle file holds the densities
 
-    const auto start = time_->startDirectory(caseDir);
+    const auto start = startDirectory(time_->controls(), caseDir);
     if (!start)
         throw Error(SourceLocation{time_->controls().startFrom == StartFrom::latestTime
                                        ? std::string("0/particles.vtu")

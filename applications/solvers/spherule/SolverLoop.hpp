@@ -7,9 +7,9 @@
 
 #include "core/Log.hpp"
 #include "functionObjects/FunctionObject.hpp"
-#include "io/Time.hpp"
 #include "physics/PhysicsModule.hpp"
 #include "physics/StateIO.hpp"
+#include "time/Time.hpp"
 
 namespace spherule {
 

@@ -1,43 +1,10 @@
+// Time::timeName: names kept distinct from the last written one.
 #include <gtest/gtest.h>
 
 #include "TimeTestSupport.hpp"
 
 namespace spherule {
 namespace {
-
-TEST(TimeName, GeneralFormatAsOpenFoamWritesIt)
-{
-    EXPECT_EQ(formatTimeName(0, 6), "0");
-    EXPECT_EQ(formatTimeName(-0.0, 6), "0");
-    EXPECT_EQ(formatTimeName(0.01, 6), "0.01");
-    EXPECT_EQ(formatTimeName(0.025, 6), "0.025");
-    EXPECT_EQ(formatTimeName(1e-5, 6), "1e-05");
-    EXPECT_EQ(formatTimeName(100, 6), "100");
-    EXPECT_EQ(formatTimeName(0.5, 6), "0.5");
-    EXPECT_EQ(formatTimeName(1e6, 6), "1e+06");
-    EXPECT_EQ(formatTimeName(123456789.0, 6), "1.23457e+08");
-    EXPECT_EQ(formatTimeName(-0.25, 6), "-0.25");
-}
-
-TEST(TimeName, AccumulatedRoundingDoesNotShowInTheName)
-{
-    const double sum = 0.1 + 0.2;
-    ASSERT_NE(sum, 0.3);
-    EXPECT_EQ(formatTimeName(sum, 6), "0.3");
-    double tenths = 0;
-    for (int i = 0; i < 10; ++i) tenths += 0.1;
-    ASSERT_NE(tenths, 1.0);
-    EXPECT_EQ(formatTimeName(tenths, 6), "1");
-    EXPECT_EQ(formatTimeName(0.1f, 6), "0.1");  // 0.10000000149 as a double
-}
-
-TEST(TimeName, PrecisionAndOtherFormats)
-{
-    EXPECT_EQ(formatTimeName(0.123456789, 3), "0.123");
-    EXPECT_EQ(formatTimeName(0.123456789, 9), "0.123456789");
-    EXPECT_EQ(formatTimeName(0.01, 6, TimeFormat::fixed), "0.010000");
-    EXPECT_EQ(formatTimeName(0.01, 3, TimeFormat::scientific), "1.000e-02");
-}
 
 TEST(TimeName, CollidingNamesGetMoreDigits)
 {

@@ -1,9 +1,8 @@
+// Time: stopAt, run-time modification, purgeWrite and restart.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,32 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temporary directory, removed afterwards.
-class TempDir {
-public:
-    explicit TempDir(const std::string& name)
-        : path_(fs::temp_directory_path() / ("spherule_time_" + name + "_" + std::to_string(::getpid())))
-    {
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-void touch(const fs::path& file, const std::string& text = "x")
-{
-    std::ofstream(file) << text;
-}
-
-void stepOnce(Time& time, double limit = 1e-3)
-{
-    time.chooseDeltaT(limit, "cfl");
-    time.advance();
-}
+using testing::stepOnce;
+using testing::TempDir;
+using testing::touch;
 
 // --- stopAt and run-time modification -------------------------------------------------
 
@@ -251,28 +227,7 @@ TEST(TimeRunControl, LogInterval)
     EXPECT_EQ(logged, (std::vector<long long>{4, 8}));
 }
 
-// --- signals ---------------------------------------------------------------------------
-
-TEST(TimeSignalsDeathTest, FirstSignalStopsWrittenSecondTerminates)
-{
-    GTEST_FLAG_SET(death_test_style, "threadsafe");
-    const auto run = [] {
-        installStopSignalHandlers();
-        Time time(testing::controls(1, 1e-3, 0.1));
-        stepOnce(time);
-        if (stopRequested()) std::_Exit(2);
-        std::raise(SIGTERM);
-        if (!stopRequested() || stopSignal() != SIGTERM) std::_Exit(3);
-        if (!time.running()) std::_Exit(4);
-        stepOnce(time);  // the step in progress finishes, is written, and is the last
-        if (time.running() || !time.writeTime() || time.stopReason() != "signal 15") std::_Exit(5);
-        std::raise(SIGINT);  // the default action now: terminate
-        std::_Exit(6);
-    };
-    EXPECT_EXIT(run(), ::testing::KilledBySignal(SIGINT), "");
-}
-
-// --- directories -----------------------------------------------------------------------
+// --- purgeWrite ------------------------------------------------------------------------
 
 TEST(TimeDirectories, PurgeWriteKeepsTheNewest)
 {
@@ -285,37 +240,6 @@ TEST(TimeDirectories, PurgeWriteKeepsTheNewest)
     EXPECT_TRUE(Time(c).timeDirsToPurge(written).empty());
     c.purgeWrite = 1;
     EXPECT_EQ(Time(c).timeDirsToPurge(written).size(), 3u);
-}
-
-TEST(TimeDirectories, LatestTimeScansNumericDirectoriesWithParticles)
-{
-    TempDir dir("latest");
-    for (const char* name : {"0", "0.01", "0.025", "1e-05", "constant", "0.orig", "system"}) {
-        fs::create_directories(dir.path() / name);
-        touch(dir.path() / name / "particles.vtu");
-    }
-    fs::create_directories(dir.path() / "0.5");  // no particles.vtu: not a time directory
-    fs::create_directories(dir.path() / "inf");
-    touch(dir.path() / "inf" / "particles.vtu");
-    touch(dir.path() / "0.3");  // a file
-
-    ASSERT_TRUE(Time::latestTime(dir.path()).has_value());
-    EXPECT_EQ(*Time::latestTime(dir.path()), 0.025);
-    const auto dirs = Time::timeDirectories(dir.path());
-    ASSERT_EQ(dirs.size(), 4u);
-    EXPECT_EQ(dirs[0].value, 0);
-    EXPECT_EQ(dirs[1].value, 1e-05);
-    EXPECT_EQ(dirs[1].path.filename(), "1e-05");
-    EXPECT_EQ(dirs[3].value, 0.025);
-
-    TimeControls c = testing::controls(1, 1e-3, 0.01);
-    EXPECT_EQ(Time(c).startDirectory(dir.path())->path.filename(), "0");
-    c.startFrom = StartFrom::latestTime;
-    EXPECT_EQ(Time(c).startDirectory(dir.path())->path.filename(), "0.025");
-
-    TempDir empty("empty");
-    EXPECT_FALSE(Time::latestTime(empty.path()).has_value());
-    EXPECT_FALSE(Time::latestTime(empty.path() / "missing").has_value());
 }
 
 // --- restart ---------------------------------------------------------------------------

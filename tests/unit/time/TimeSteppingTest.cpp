@@ -239,42 +239,5 @@ TEST(TimeStepping, StepIsChosenBeforeAdvancing)
     EXPECT_EQ(time.deltaT0(), 1e-3);
 }
 
-TEST(TimeControlsValidation, ReportsEachBadSetting)
-{
-    const auto firstProblem = [](const TimeControls& c) {
-        const auto problems = c.problems();
-        return problems.empty() ? std::string() : problems.front().first;
-    };
-    EXPECT_EQ(firstProblem(testing::controls(1, 1e-3, 0.1)), "");
-    EXPECT_EQ(firstProblem(testing::controls(1, -1e-3, 0.1)), "deltaT");
-    EXPECT_EQ(firstProblem(testing::controls(1, 1e-3, 0)), "writeInterval");
-    TimeControls c = testing::controls(1, 1e-3, 0.1);
-    c.startTime = 2;
-    EXPECT_EQ(firstProblem(c), "endTime");
-    c = testing::controls(1, 1e-3, 2.5);
-    c.writeControl = WriteControl::timeStep;
-    EXPECT_EQ(firstProblem(c), "writeInterval");
-    c = testing::controls(1, 1e-3, 0.1);
-    c.maxDeltaT = 0;
-    EXPECT_EQ(firstProblem(c), "maxDeltaT");
-    c = testing::controls(1, 1e-3, 0.1);
-    c.purgeWrite = -1;
-    EXPECT_EQ(firstProblem(c), "purgeWrite");
-    c = testing::controls(1, 1e-3, 0.1);
-    c.logInterval = 0;
-    EXPECT_EQ(firstProblem(c), "logInterval");
-    c = testing::controls(1, 1e-3, 0.1);
-    c.timePrecision = 0;
-    EXPECT_EQ(firstProblem(c), "timePrecision");
-
-    try {
-        Time time(testing::controls(1, -1e-3, 0.1));
-        FAIL() << "negative deltaT accepted";
-    } catch (const Error& e) {
-        EXPECT_EQ(e.entry(), "deltaT");
-        EXPECT_EQ(std::string(e.what()), "deltaT: must be positive, got -0.001");
-    }
-}
-
 }  // namespace
 }  // namespace spherule

@@ -1,4 +1,4 @@
-// readTimeControls on real controlDict text (needs the dictionary reader of spherule_io).
+// io/TimeControls: the settings' checks, and readTimeControls on real controlDict text.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -6,9 +6,10 @@
 #include <fstream>
 #include <string>
 
+#include "TimeTestSupport.hpp"
 #include "core/Error.hpp"
 #include "io/Dictionary.hpp"
-#include "io/Time.hpp"
+#include "io/TimeControls.hpp"
 
 namespace spherule {
 namespace {
@@ -25,6 +26,43 @@ Error errorOf(const std::string& text)
     }
     ADD_FAILURE() << "no error for:\n" << text;
     return Error("none");
+}
+
+TEST(TimeControlsValidation, ReportsEachBadSetting)
+{
+    const auto firstProblem = [](const TimeControls& c) {
+        const auto problems = c.problems();
+        return problems.empty() ? std::string() : problems.front().first;
+    };
+    EXPECT_EQ(firstProblem(testing::controls(1, 1e-3, 0.1)), "");
+    EXPECT_EQ(firstProblem(testing::controls(1, -1e-3, 0.1)), "deltaT");
+    EXPECT_EQ(firstProblem(testing::controls(1, 1e-3, 0)), "writeInterval");
+    TimeControls c = testing::controls(1, 1e-3, 0.1);
+    c.startTime = 2;
+    EXPECT_EQ(firstProblem(c), "endTime");
+    c = testing::controls(1, 1e-3, 2.5);
+    c.writeControl = WriteControl::timeStep;
+    EXPECT_EQ(firstProblem(c), "writeInterval");
+    c = testing::controls(1, 1e-3, 0.1);
+    c.maxDeltaT = 0;
+    EXPECT_EQ(firstProblem(c), "maxDeltaT");
+    c = testing::controls(1, 1e-3, 0.1);
+    c.purgeWrite = -1;
+    EXPECT_EQ(firstProblem(c), "purgeWrite");
+    c = testing::controls(1, 1e-3, 0.1);
+    c.logInterval = 0;
+    EXPECT_EQ(firstProblem(c), "logInterval");
+    c = testing::controls(1, 1e-3, 0.1);
+    c.timePrecision = 0;
+    EXPECT_EQ(firstProblem(c), "timePrecision");
+
+    try {
+        Time time(testing::controls(1, -1e-3, 0.1));
+        FAIL() << "negative deltaT accepted";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.entry(), "deltaT");
+        EXPECT_EQ(std::string(e.what()), "deltaT: must be positive, got -0.001");
+    }
 }
 
 TEST(ReadTimeControls, OpenFoamStyleFilePasses)

@@ -1,12 +1,13 @@
 #pragma once
-// The run's clock, as OpenFOAM's runTime: the system/controlDict settings (CASES.md
-// "system/controlDict"), the choice of each step (SPEC.md section 9), write times that are
-// hit exactly, OpenFOAM time names, run-time modification, stop signals and restart.
+// The run's clock, as OpenFOAM's runTime: the choice of each step (SPEC.md section 9) under
+// the system/controlDict settings (io/TimeControls.hpp, CASES.md "system/controlDict"),
+// write times that are hit exactly, time names that never collide, run-time modification,
+// stop requests and restart. The case's time directories are io/TimeDirectories.hpp.
 //
 // The solver loop this class is written for:
 //
 //     Time time(readTimeControls(controlDict));
-//     if (auto dir = time.startDirectory(caseDir)) { read it; time.restore(t, i, dt, dt0); }
+//     if (auto dir = startDirectory(time.controls(), caseDir)) { read it; time.restore(t, i, dt, dt0); }
 //     installStopSignalHandlers();
 //     while (time.running()) {
 //         const double dt = time.chooseDeltaT(stabilityLimit, nameOfThatLimit);
@@ -16,107 +17,20 @@
 //         if (time.writeTime()) { write time.timeName(); time.recordWrite(); purge; }
 //     }
 //
-// Stop requests (stopAt writeNow, SIGINT/SIGTERM, endTime lowered below the current time)
-// act on the step just taken by advance(): that state is written and running() turns false.
+// Stop requests (stopAt writeNow, SIGINT/SIGTERM of core/StopSignals.hpp, endTime lowered
+// below the current time) act on the step just taken by advance(): that state is written and
+// running() turns false.
 #include <chrono>
-#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "io/FileWatcher.hpp"
+#include "io/TimeControls.hpp"
+
 namespace spherule {
-
-class Dictionary;
-
-enum class StartFrom { startTime, latestTime };
-// OpenFOAM's four: writeNow writes the next state and stops; noWriteNow stops without
-// writing it; nextWrite runs on to the next write time and stops there.
-enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
-// adjustableRunTime: write every writeInterval of simulated time, steps shortened to hit
-// each write time exactly (with adjustTimeStep yes; with adjustTimeStep no it acts as
-// runTime). runTime: write at the step nearest each write time, steps not shortened.
-// timeStep: write every writeInterval steps.
-enum class WriteControl { adjustableRunTime, runTime, timeStep };
-enum class WriteFormat { binary, ascii };
-// OpenFOAM's timeFormat: general (%g, the default), fixed (%f), scientific (%e).
-enum class TimeFormat { general, fixed, scientific };
-
-// Every controlDict setting, with its default. endTime, deltaT and writeInterval are
-// required in a controlDict (readTimeControls); their zero defaults here fail validation.
-struct TimeControls {
-    std::string application;  // informative, as in OpenFOAM
-    StartFrom startFrom = StartFrom::startTime;
-    double startTime = 0;
-    StopAt stopAt = StopAt::endTime;
-    double endTime = 0;
-    double deltaT = 0;  // the first step (a cap on it with adjustTimeStep yes), or the fixed step
-    bool adjustTimeStep = true;
-    double maxDeltaT = 1e300;  // no cap
-    WriteControl writeControl = WriteControl::adjustableRunTime;
-    double writeInterval = 0;  // simulated time, or a whole number of steps for timeStep
-    int purgeWrite = 0;        // > 0: keep only the newest purgeWrite time directories
-    TimeFormat timeFormat = TimeFormat::general;
-    int timePrecision = 6;
-    WriteFormat writeFormat = WriteFormat::binary;
-    int writePrecision = 6;      // digits of ascii output
-    bool writeCompression = true;  // accepted for OpenFOAM files; .vtu output is always compressed
-    bool runTimeModifiable = true;
-    long long logInterval = 1;  // steps between progress lines
-    // Not a controlDict entry: sphSchemes timeStep.maxGrowth (SPEC.md section 9).
-    double maxGrowth = 1.2;
-
-    // Each invalid setting as (entry, message), in entry order; empty when valid.
-    std::vector<std::pair<std::string, std::string>> problems() const;
-};
-
-// The resolved settings in controlDict syntax, one entry per line (the log's settings block).
-std::string describe(const TimeControls& controls);
-
-// Every keyword a controlDict may hold (OpenFOAM's own included, `functions` for the
-// function objects), for Dictionary::checkKeywords.
-const std::vector<std::string>& controlDictKeywords();
-
-// Reads system/controlDict: unknown keywords first (with a suggestion), then each entry,
-// then the cross-entry checks, every error located at its entry.
-TimeControls readTimeControls(const Dictionary& controlDict);
-
-// OpenFOAM's time name: `format` with `precision` significant digits (general: shortest
-// %g form, so 0.1 + 0.2 is "0.3" and 1e-5 is "1e-05"); zero is always "0".
-std::string formatTimeName(double time, int precision, TimeFormat format = TimeFormat::general);
-
-// A numbered output directory of a case.
-struct TimeDirectory {
-    double value = 0;
-    std::filesystem::path path;
-};
-
-// Watches one file's modification time and size; stats it at most once per `minInterval`.
-class FileWatcher {
-public:
-    explicit FileWatcher(std::filesystem::path file,
-                         std::chrono::steady_clock::duration minInterval = std::chrono::seconds(1));
-    // True once after each change seen since the previous call (or since construction).
-    bool changed();
-    const std::filesystem::path& file() const { return file_; }
-    void setMinInterval(std::chrono::steady_clock::duration interval) { minInterval_ = interval; }
-
-private:
-    struct Stamp {
-        std::filesystem::file_time_type modified{};
-        std::uintmax_t size = 0;
-        bool exists = false;
-        bool operator==(const Stamp&) const = default;
-    };
-    Stamp stat() const;
-
-    std::filesystem::path file_;
-    std::chrono::steady_clock::duration minInterval_;
-    std::chrono::steady_clock::time_point lastCheck_;
-    Stamp stamp_;
-};
 
 class Time {
 public:
@@ -171,7 +85,7 @@ public:
     // Why running() turned false ("endTime", "stopAt writeNow", "signal 2", ...); empty while running.
     const std::string& stopReason() const { return stopReason_; }
 
-    // --- names and directories ---
+    // --- names and purging ---
     // The current time's name. If it equals the last written time's name at timePrecision
     // (distinct values), digits are added until the two differ: directories never collide.
     std::string timeName() const;
@@ -181,12 +95,6 @@ public:
     // Of the directories this run wrote (oldest first), those purgeWrite no longer keeps.
     std::vector<std::filesystem::path>
     timeDirsToPurge(const std::vector<std::filesystem::path>& written) const;
-    // The case's numbered directories holding particles.vtu, by increasing time.
-    static std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir);
-    static std::optional<double> latestTime(const std::filesystem::path& caseDir);
-    // The directory to start from: the newest (startFrom latestTime) or the one named for
-    // startTime (startFrom startTime); none if the case has no such directory.
-    std::optional<TimeDirectory> startDirectory(const std::filesystem::path& caseDir) const;
 
     // --- run-time modification (runTimeModifiable yes) ---
     // Applies a re-read controlDict. Applied: endTime, stopAt, writeInterval, maxDeltaT,
@@ -203,6 +111,10 @@ public:
     void setFileCheckInterval(std::chrono::steady_clock::duration interval);
 
 private:
+    double fixedDeltaT(double stabilityLimit);
+    double adjustableDeltaT(double stabilityLimit, const std::string& limitName);
+    double fitToTarget(double cap, const std::string& capName);
+    void decideWriteTime();
     double writeTimeValue(double k) const;  // startTime + k writeInterval
     double nextWriteTarget(double margin) const;
     long long runTimeWriteIndex(double time, double step) const;
@@ -237,12 +149,5 @@ private:
     std::optional<FileWatcher> watcher_;
     std::chrono::steady_clock::duration fileCheckInterval_ = std::chrono::seconds(1);
 };
-
-// SIGINT/SIGTERM set a flag that stopRequested() reports (Time::advance() turns it into a
-// written last step); each handler is reset to the default on the first signal, so a
-// second one terminates at once.
-void installStopSignalHandlers();
-bool stopRequested();
-int stopSignal();  // the signal received, 0 if none
 
 }  // namespace spherule
