@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(time)
+add_subdirectory(geometry)
 add_subdirectory(kernels)
 add_subdirectory(particles)
 add_subdirectory(neighbours)

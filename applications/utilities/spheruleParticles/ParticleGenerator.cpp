@@ -1,10 +1,11 @@
 #include "ParticleGenerator.hpp"
 
-#include <muParser.h>
-
 #include <cmath>
 #include <memory>
 #include <random>
+
+#include "FieldExpression.hpp"
+#include "geometry/Region.hpp"
 
 namespace spherule {
 
@@ -26,204 +27,119 @@ ParticleDictSettings readParticleDictSettings(const Dictionary& dict)
 
 namespace {
 
-// A compiled initial-field expression in x y z (or a constant).
-class FieldExpression {
-public:
-    FieldExpression(const Dictionary& dict, const std::string& key, const std::string& text)
-    {
-        parser_.DefineVar("x", &x_);
-        parser_.DefineVar("y", &y_);
-        parser_.DefineVar("z", &z_);
-        parser_.DefineConst("pi", M_PI);
-        try {
-            parser_.SetExpr(text);
-            parser_.Eval();  // compile now: report syntax errors before any particle is made
-        } catch (const mu::Parser::exception_type& e) {
-            throw dict.error(key, "invalid expression \"" + text + "\": " + e.GetMsg());
-        }
-        key_ = key;
-        dict_ = &dict;
-    }
-    double operator()(double x, double y, double z)
-    {
-        x_ = x;
-        y_ = y;
-        z_ = z;
-        double v;
-        try {
-            v = parser_.Eval();
-        } catch (const mu::Parser::exception_type& e) {
-            throw dict_->error(key_, "cannot evaluate: " + e.GetMsg());
-        }
-        if (!std::isfinite(v))
-            throw dict_->error(key_, "evaluates to a non-finite value at (" + std::to_string(x) + " " +
-                                         std::to_string(y) + " " + std::to_string(z) + ")");
-        return v;
-    }
-
-private:
-    mu::Parser parser_;
-    double x_ = 0, y_ = 0, z_ = 0;
-    std::string key_;
-    const Dictionary* dict_ = nullptr;
-};
-
-struct Region {
+// A region of particleDict: its geometry and the initial state of the particles it holds.
+template <int Dim>
+struct InitialRegion {
     std::string name;
-    const Dictionary* dict = nullptr;
-    enum class Shape { box, sphere, cylinder } shape = Shape::box;
-    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // box min/max; cylinder p1/p2; sphere centre
-    double radius = 0;
+    std::unique_ptr<Region<Dim>> shape;
+    BoundingBox box;
     int phase = 0;
     std::unique_ptr<FieldExpression> T, p;
     std::vector<std::unique_ptr<FieldExpression>> U;
     std::size_t count = 0;
-
-    Eigen::Vector3d lo, hi;  // bounding box
-
-    bool contains(const Eigen::Vector3d& x, int dim) const
-    {
-        switch (shape) {
-        case Shape::box:
-            for (int d = 0; d < dim; ++d)
-                if (x[d] < a[d] || x[d] > b[d]) return false;
-            return true;
-        case Shape::sphere:
-            return (x - a).head(dim).squaredNorm() <= radius * radius;
-        case Shape::cylinder: {
-            const Eigen::Vector3d axis = (b - a);
-            const Eigen::Vector3d rel = x - a;
-            Eigen::Vector3d axisD = axis, relD = rel;
-            if (dim == 2) axisD[2] = relD[2] = 0;
-            const double t = relD.dot(axisD) / axisD.squaredNorm();
-            if (t < 0 || t > 1) return false;
-            return (relD - t * axisD).squaredNorm() <= radius * radius;
-        }
-        }
-        return false;
-    }
 };
 
-
-Eigen::Vector3d toEigen(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
-
-}  // namespace
+// The region `name` of particleDict: geometry, phase, then the initial fields the active
+// models use (T with heat, U and p with flow), then its place in the domain.
+template <int Dim>
+InitialRegion<Dim> readInitialRegion(const Dictionary& r, const std::string& name, const PhysicsProperties& physics,
+                                     const DomainSettings& domain)
+{
+    InitialRegion<Dim> region;
+    region.name = name;
+    region.shape = readRegion<Dim>(r, {"phase", "T", "U", "p"});
+    region.box = region.shape->bounds();
+    const std::string phase = r.getChoiceOr("phase", {"solid", "liquid"}, "solid");
+    region.phase = phase == "liquid" ? 1 : 0;
+    if (physics.heatTransfer.on) {
+        if (!r.found("T")) throw r.error("T", "missing initial temperature (heatTransfer is on)");
+        region.T = std::make_unique<FieldExpression>(r, "T", r.getExpression("T"));
+    }
+    if (physics.flow.on) {
+        if (r.found("U")) {
+            const auto u = r.getExpressionList("U");
+            if (u.size() != 3 && u.size() != static_cast<std::size_t>(Dim))
+                throw r.error("U", "expected a vector of 3 components");
+            for (int d = 0; d < Dim; ++d) region.U.push_back(std::make_unique<FieldExpression>(r, "U", u[d]));
+        }
+        if (r.found("p")) region.p = std::make_unique<FieldExpression>(r, "p", r.getExpression("p"));
+    }
+    if (domain.min && domain.max)
+        for (int d = 0; d < Dim; ++d)
+            if (region.box.hi[d] <= (*domain.min)[d] || region.box.lo[d] >= (*domain.max)[d])
+                throw r.error("type", "the region lies outside the domain of constant/domain");
+    return region;
+}
 
 template <int Dim>
-void generateParticles(Simulation<Dim>& sim, const Dictionary& dict, const PhaseDensities& rho,
-                       const DomainSettings& domain)
+std::vector<InitialRegion<Dim>> readInitialRegions(const Dictionary& dict, const PhysicsProperties& physics,
+                                                   const DomainSettings& domain)
 {
-    const ParticleDictSettings settings = readParticleDictSettings(dict);
-    const double dx = settings.spacing;
-    const bool heat = sim.physics.heatTransfer.on;
-    const bool flow = sim.physics.flow.on;
-
     if (!dict.found("regions")) throw dict.error("regions", "missing required sub-dictionary");
     const Dictionary& regionsDict = dict.subDict("regions");
-    std::vector<Region> regions;
+    std::vector<InitialRegion<Dim>> regions;
     for (const std::string& name : regionsDict.keys()) {
         if (!regionsDict.isDict(name)) throw regionsDict.error(name, "expected a region sub-dictionary");
-        const Dictionary& r = regionsDict.subDict(name);
-        Region region;
-        region.name = name;
-        region.dict = &r;
-        const std::string type = r.getChoice("type", {"box", "sphere", "cylinder"});
-        std::vector<std::string> allowed{"type", "phase", "T", "U", "p"};
-        if (type == "box") {
-            allowed.insert(allowed.end(), {"min", "max"});
-            r.checkKeywords(allowed);
-            region.shape = Region::Shape::box;
-            region.a = toEigen(r.getVector("min", dim::length));
-            region.b = toEigen(r.getVector("max", dim::length));
-            for (int d = 0; d < Dim; ++d)
-                if (!(region.b[d] > region.a[d])) throw r.error("max", "the box is empty (max <= min on an axis)");
-            region.lo = region.a;
-            region.hi = region.b;
-        } else if (type == "sphere") {
-            allowed.insert(allowed.end(), {"centre", "radius"});
-            r.checkKeywords(allowed);
-            region.shape = Region::Shape::sphere;
-            region.a = toEigen(r.getVector("centre", dim::length));
-            region.radius = r.getScalar("radius", dim::length);
-            if (!(region.radius > 0)) throw r.error("radius", "must be positive");
-            region.lo = region.a.array() - region.radius;
-            region.hi = region.a.array() + region.radius;
-        } else {
-            allowed.insert(allowed.end(), {"p1", "p2", "radius"});
-            r.checkKeywords(allowed);
-            region.shape = Region::Shape::cylinder;
-            region.a = toEigen(r.getVector("p1", dim::length));
-            region.b = toEigen(r.getVector("p2", dim::length));
-            region.radius = r.getScalar("radius", dim::length);
-            if (!(region.radius > 0)) throw r.error("radius", "must be positive");
-            Eigen::Vector3d axis = region.b - region.a;
-            if (Dim == 2) axis[2] = 0;
-            if (axis.norm() == 0) throw r.error("p2", "p1 and p2 coincide");
-            region.lo = region.a.cwiseMin(region.b).array() - region.radius;
-            region.hi = region.a.cwiseMax(region.b).array() + region.radius;
-        }
-        const std::string phase = r.getChoiceOr("phase", {"solid", "liquid"}, "solid");
-        region.phase = phase == "liquid" ? 1 : 0;
-        if (heat) {
-            if (!r.found("T")) throw r.error("T", "missing initial temperature (heatTransfer is on)");
-            region.T = std::make_unique<FieldExpression>(r, "T", r.getExpression("T"));
-        }
-        if (flow) {
-            if (r.found("U")) {
-                const auto u = r.getExpressionList("U");
-                if (u.size() != 3 && u.size() != static_cast<std::size_t>(Dim))
-                    throw r.error("U", "expected a vector of 3 components");
-                for (int d = 0; d < Dim; ++d) region.U.push_back(std::make_unique<FieldExpression>(r, "U", u[d]));
-            }
-            if (r.found("p")) region.p = std::make_unique<FieldExpression>(r, "p", r.getExpression("p"));
-        }
-        if (domain.min && domain.max)
-            for (int d = 0; d < Dim; ++d)
-                if (region.hi[d] <= (*domain.min)[d] || region.lo[d] >= (*domain.max)[d])
-                    throw r.error("type", "the region lies outside the domain of constant/domain");
-        regions.push_back(std::move(region));
+        regions.push_back(readInitialRegion<Dim>(regionsDict.subDict(name), name, physics, domain));
     }
     if (regions.empty()) throw dict.error("regions", "no region given");
+    return regions;
+}
 
-    // The lattice of cell centres: anchored at the domain's min, or at the regions' lower corner.
-    Eigen::Vector3d lo = regions[0].lo, hi = regions[0].hi;
-    for (const Region& r : regions) {
-        lo = lo.cwiseMin(r.lo);
-        hi = hi.cwiseMax(r.hi);
+// The cell centres origin + (i + 1/2) dx, first <= i <= last on each axis.
+struct Lattice {
+    Eigen::Vector3d origin;
+    std::array<long long, 3> first{0, 0, 0}, last{0, 0, 0};
+};
+
+// The lattice of cell centres: anchored at the domain's min, or at the regions' lower corner.
+template <int Dim>
+Lattice latticeOver(const std::vector<InitialRegion<Dim>>& regions, const DomainSettings& domain, double dx,
+                    const Dictionary& dict)
+{
+    Eigen::Vector3d lo = regions[0].box.lo, hi = regions[0].box.hi;
+    for (const InitialRegion<Dim>& r : regions) {
+        lo = lo.cwiseMin(r.box.lo);
+        hi = hi.cwiseMax(r.box.hi);
     }
-    Eigen::Vector3d origin = lo;
+    Lattice lattice;
+    lattice.origin = lo;
     if (domain.min) {
-        origin = toEigen(*domain.min);
-        for (int d = 0; d < Dim; ++d) lo[d] = std::max(lo[d], origin[d]);
+        lattice.origin = toVector3(*domain.min);
+        for (int d = 0; d < Dim; ++d) lo[d] = std::max(lo[d], lattice.origin[d]);
         if (domain.max)
             for (int d = 0; d < Dim; ++d) hi[d] = std::min(hi[d], (*domain.max)[d]);
     }
-    std::array<long long, 3> first{0, 0, 0}, last{0, 0, 0};
     double cells = 1;
     for (int d = 0; d < Dim; ++d) {
-        first[d] = static_cast<long long>(std::floor((lo[d] - origin[d]) / dx - 0.5));
-        last[d] = static_cast<long long>(std::ceil((hi[d] - origin[d]) / dx - 0.5));
-        cells *= static_cast<double>(last[d] - first[d] + 1);
+        lattice.first[d] = static_cast<long long>(std::floor((lo[d] - lattice.origin[d]) / dx - 0.5));
+        lattice.last[d] = static_cast<long long>(std::ceil((hi[d] - lattice.origin[d]) / dx - 0.5));
+        cells *= static_cast<double>(lattice.last[d] - lattice.first[d] + 1);
     }
     if (cells > 2e9) throw dict.error("spacing", "the regions would need more than 2e9 lattice cells");
+    return lattice;
+}
 
+// One particle per cell centre inside a region (the last region holding it owns it), jittered
+// by settings.jitter; each region must hold at least one.
+template <int Dim>
+void placeParticles(const Lattice& lattice, const ParticleDictSettings& settings, std::vector<InitialRegion<Dim>>& regions,
+                    const Dictionary& regionsDict, std::vector<Vec<Dim>>& x, std::vector<int>& owner)
+{
+    const double dx = settings.spacing;
     std::mt19937_64 random(static_cast<std::uint64_t>(settings.jitterSeed));
     std::uniform_real_distribution<double> uniform(-settings.jitter * dx, settings.jitter * dx);
-
-    auto& P = sim.particles;
-    P.resize(0);
-    std::vector<Vec<Dim>> x;
-    std::vector<int> owner;
+    const auto& first = lattice.first;
+    const auto& last = lattice.last;
     std::array<long long, 3> i{first[0], first[1], first[2]};
-    const int dims = Dim;
     for (i[2] = first[2]; i[2] <= (Dim == 3 ? last[2] : first[2]); ++i[2])
         for (i[1] = first[1]; i[1] <= last[1]; ++i[1])
             for (i[0] = first[0]; i[0] <= last[0]; ++i[0]) {
                 Eigen::Vector3d c = Eigen::Vector3d::Zero();
-                for (int d = 0; d < Dim; ++d) c[d] = origin[d] + (static_cast<double>(i[d]) + 0.5) * dx;
+                for (int d = 0; d < Dim; ++d) c[d] = lattice.origin[d] + (static_cast<double>(i[d]) + 0.5) * dx;
                 int which = -1;
                 for (std::size_t r = 0; r < regions.size(); ++r)
-                    if (regions[r].contains(c, dims)) which = static_cast<int>(r);
+                    if (regions[r].shape->contains(c)) which = static_cast<int>(r);
                 if (which < 0) continue;
                 Vec<Dim> pos = c.head<Dim>();
                 if (settings.jitter > 0)
@@ -232,11 +148,18 @@ void generateParticles(Simulation<Dim>& sim, const Dictionary& dict, const Phase
                 owner.push_back(which);
                 ++regions[which].count;
             }
-    for (const Region& r : regions)
+    for (const InitialRegion<Dim>& r : regions)
         if (r.count == 0)
             throw regionsDict.error(r.name, "the region holds no particles (is it smaller than the spacing, or "
                                             "hidden by later regions?)");
+}
 
+// Positions, ids, the standard fields and the initial T, U, p of each particle's region.
+template <int Dim>
+void setParticles(Simulation<Dim>& sim, std::vector<InitialRegion<Dim>>& regions, const std::vector<Vec<Dim>>& x,
+                  const std::vector<int>& owner, const PhaseDensities& rho, double dx)
+{
+    auto& P = sim.particles;
     const std::size_t n = x.size();
     P.resize(n);
     P.positions() = x;
@@ -246,11 +169,11 @@ void generateParticles(Simulation<Dim>& sim, const Dictionary& dict, const Phase
     auto& density = P[sim.fields.density];
     auto& hField = P[sim.fields.smoothingLength];
     auto& phase = P[sim.fields.phase];
-    std::optional<ScalarField> T = heat ? P.findScalar("T") : std::nullopt;
-    std::optional<VectorField> U = flow ? P.findVector("U") : std::nullopt;
-    std::optional<ScalarField> p = flow ? P.findScalar("p") : std::nullopt;
+    std::optional<ScalarField> T = sim.physics.heatTransfer.on ? P.findScalar("T") : std::nullopt;
+    std::optional<VectorField> U = sim.physics.flow.on ? P.findVector("U") : std::nullopt;
+    std::optional<ScalarField> p = sim.physics.flow.on ? P.findScalar("p") : std::nullopt;
     for (std::size_t a = 0; a < n; ++a) {
-        Region& r = regions[owner[a]];
+        InitialRegion<Dim>& r = regions[owner[a]];
         P.ids()[a] = static_cast<Index>(a);
         phase[a] = r.phase;
         density[a] = r.phase == 1 ? rho.liquid : rho.solid;
@@ -263,6 +186,23 @@ void generateParticles(Simulation<Dim>& sim, const Dictionary& dict, const Phase
             for (int d = 0; d < Dim; ++d) P[*U][a][d] = (*r.U[d])(c[0], c[1], c[2]);
         if (p && r.p) P[*p][a] = (*r.p)(c[0], c[1], c[2]);
     }
+}
+
+}  // namespace
+
+template <int Dim>
+void generateParticles(Simulation<Dim>& sim, const Dictionary& dict, const PhaseDensities& rho,
+                       const DomainSettings& domain)
+{
+    const ParticleDictSettings settings = readParticleDictSettings(dict);
+    std::vector<InitialRegion<Dim>> regions = readInitialRegions<Dim>(dict, sim.physics, domain);
+    const Lattice lattice = latticeOver(regions, domain, settings.spacing, dict);
+
+    sim.particles.resize(0);
+    std::vector<Vec<Dim>> x;
+    std::vector<int> owner;
+    placeParticles(lattice, settings, regions, dict.subDict("regions"), x, owner);
+    setParticles(sim, regions, x, owner, rho, settings.spacing);
 }
 
 template void generateParticles(Simulation<2>&, const Dictionary&, const PhaseDensities&, const DomainSettings&);
