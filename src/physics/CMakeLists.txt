@@ -8,7 +8,6 @@ add_library(spherule_physics
     phaseChange/MeltingCurve.cpp
     phaseChange/PhaseChange.cpp
     flow/FlowSettings.cpp
-    flow/PairMatrix.cpp
     flow/Viscosity.cpp
     flow/PressureProjection.cpp
     flow/FlowModule.cpp

@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
+#include "operators/PairMatrix.hpp"
 #include "physics/Simulation.hpp"
 #include "physics/flow/FlowSettings.hpp"
-#include "physics/flow/PairMatrix.hpp"
 
 namespace spherule {
 

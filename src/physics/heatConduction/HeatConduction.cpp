@@ -250,42 +250,6 @@ void HeatConduction<Dim>::explicitStep(Simulation<Dim>& sim, double dt)
     updateSeconds_ += watch.seconds();
 }
 
-// The column-major pattern of the symmetric matrix: column a holds row a's neighbours and
-// the diagonal, rows ascending; pairSlot_/diagonalSlot_ map each term to its value slot.
-template <int Dim>
-void HeatConduction<Dim>::buildMatrixPattern(const Simulation<Dim>& sim)
-{
-    const auto& nl = sim.neighbours;
-    const std::size_t n = nl.particles();
-    const std::int64_t nnz = static_cast<std::int64_t>(nl.pairs() + n);
-    matrix_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    matrix_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-    int* outer = matrix_.outerIndexPtr();
-    int* inner = matrix_.innerIndexPtr();
-    pairSlot_.resize(nl.pairs());
-    diagonalSlot_.resize(n);
-    outer[0] = 0;
-    for (std::size_t a = 0; a < n; ++a) {
-        const auto begin = nl.offset[a], end = nl.offset[a + 1];
-        columnScratch_.clear();
-        columnScratch_.emplace_back(static_cast<int>(a), -1);
-        for (auto p = begin; p < end; ++p) columnScratch_.emplace_back(nl.neighbour[p], p);
-        std::sort(columnScratch_.begin(), columnScratch_.end());
-        const std::int64_t first = begin + static_cast<std::int64_t>(a);
-        for (std::size_t i = 0; i < columnScratch_.size(); ++i) {
-            const std::int64_t slot = first + static_cast<std::int64_t>(i);
-            inner[slot] = columnScratch_[i].first;
-            if (columnScratch_[i].second < 0)
-                diagonalSlot_[a] = slot;
-            else
-                pairSlot_[columnScratch_[i].second] = slot;
-        }
-        outer[a + 1] = static_cast<int>(first + static_cast<std::int64_t>(columnScratch_.size()));
-    }
-    patternValid_ = true;
-    patternChanged_ = true;
-}
-
 // Backward Euler on the same operator, rows scaled by V_a (symmetric positive definite):
 // (m_a C_a/dt - V_a sum_b w_ab + V_a delta_a alpha_a) T_a + sum_b V_a w_ab T_b
 //   = m_a C_a/dt T^n_a - V_a delta_a beta_a.
@@ -296,7 +260,12 @@ double HeatConduction<Dim>::solveImplicit(Simulation<Dim>& sim, double dt, const
     const auto& nl = sim.neighbours;
     const auto& V = sim.volume;
     const std::size_t n = Tstart.size();
-    if (!patternValid_) buildMatrixPattern(sim);
+    if (!patternValid_) {
+        // The pattern of the pair operator (operators/PairMatrix.hpp); an unchanged
+        // neighbour structure keeps it, and the solver its symbolic analysis.
+        patternChanged_ = matrix_.build(nl.offset, nl.neighbour, 1) || patternChanged_;
+        patternValid_ = true;
+    }
     // A dt that differs from the factorised one by round-off only (steps fitted to write
     // times) reuses the matrix: the step is then taken with the matrix's dt throughout,
     // rhs and surface heat included, so the energy balance stays exact.
@@ -304,11 +273,11 @@ double HeatConduction<Dim>::solveImplicit(Simulation<Dim>& sim, double dt, const
     const bool recompute = !sameDeltaT || patternChanged_;
     if (!recompute) dt = matrixDeltaT_;
     if (recompute) {
-        double* values = matrix_.valuePtr();
+        double* values = matrix_.values();
 #pragma omp parallel for schedule(static) if (n >= parallelThreshold)
         for (std::size_t a = 0; a < n; ++a) {
-            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) values[pairSlot_[p]] = V[a] * weight_[p];
-            values[diagonalSlot_[a]] =
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) values[matrix_.pairSlot(p, 0, 0)] = V[a] * weight_[p];
+            values[matrix_.diagonalSlot(a, 0, 0)] =
                 V[a] * (rhoC_[a] / dt - weightSum_[a] + surfaceDelta_[a] * surfaceAlpha_[a]);
         }
     }
@@ -323,7 +292,7 @@ double HeatConduction<Dim>::solveImplicit(Simulation<Dim>& sim, double dt, const
     watch.restart();
     if (recompute) {
         Stopwatch computeWatch;
-        solver_->compute(matrix_, patternChanged_);
+        solver_->compute(matrix_.matrix(), patternChanged_);
         ++computes_;
         computeSeconds_ += computeWatch.seconds();
         patternChanged_ = false;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
+#include "operators/PairMatrix.hpp"
 #include "physics/PhysicsModule.hpp"
 #include "physics/heatConduction/ThermalProperties.hpp"
 
@@ -62,7 +63,6 @@ private:
     // Assembles (when needed) and solves the backward-Euler system from Tstart into solution_;
     // returns the dt the matrix was built with.
     double solveImplicit(Simulation<Dim>& sim, double dt, const std::vector<double>& Tstart);
-    void buildMatrixPattern(const Simulation<Dim>& sim);
     bool phasesChanged(const Simulation<Dim>& sim) const;
 
     HeatTransferOptions options_;
@@ -95,15 +95,12 @@ private:
     double maxDiffusivity_ = 0;
 
     // Implicit scheme: the matrix row-scaled by V_a (SPD), its pattern kept while the
-    // neighbours do not change, the slot of each pair and diagonal in its value array.
+    // neighbours do not change (PairMatrix: the value slot of each pair and diagonal).
     std::unique_ptr<LinearSolver> solver_;
-    SparseMatrix matrix_;
-    std::vector<std::int64_t> pairSlot_;
-    std::vector<std::int64_t> diagonalSlot_;
+    PairMatrix matrix_;
     bool patternValid_ = false, patternChanged_ = true, valuesValid_ = false;
     double matrixDeltaT_ = 0;
     Eigen::VectorXd rhs_, solution_;
-    std::vector<std::pair<int, std::int64_t>> columnScratch_;
     SolveReport lastReport_;
     bool solvedThisStep_ = false;
 

@@ -4,12 +4,15 @@
 // diagonal block, filled straight into Eigen's compressed column arrays (no triplets, no
 // sorting: the neighbour rows are sorted by index and the diagonal is merged in). With row
 // scaling the operators are symmetric, so row a's values go into column a.
+#include <Eigen/SparseCore>
 #include <cstdint>
 #include <vector>
 
-#include "linearSolvers/LinearSolver.hpp"
-
 namespace spherule {
+
+// The matrix type LinearSolver takes (the same alias as linearSolvers/LinearSolver.hpp's, so
+// that operators need not depend on the solvers).
+using SparseMatrix = Eigen::SparseMatrix<double>;
 
 class PairMatrix {
 public:

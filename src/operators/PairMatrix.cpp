@@ -1,6 +1,7 @@
-#include "physics/flow/PairMatrix.hpp"
+#include "operators/PairMatrix.hpp"
 
 #include <limits>
+#include <string>
 
 #include "core/Error.hpp"
 
