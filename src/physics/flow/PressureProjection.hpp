@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
+#include "operators/ExactProjectionMatrix.hpp"
+#include "operators/KernelGradient.hpp"
 #include "operators/PairMatrix.hpp"
 #include "physics/Simulation.hpp"
 #include "physics/flow/FlowSettings.hpp"
@@ -63,28 +65,10 @@ public:
     std::string method() const { return solver_->method(); }
 
 private:
-    using Matrix = Eigen::Matrix<double, Dim, Dim>;
     std::size_t referenceParticle(const Simulation<Dim>& sim) const;
-    void computeCorrection(const Simulation<Dim>& sim);
-    // L_c^T grad W (gradientCorrection on), else grad W.
-    Vec<Dim> correctedGradient(std::size_t c, const Vec<Dim>& gradW) const
+    SphOperands<Dim> operands(const Simulation<Dim>& sim) const
     {
-        return settings_.gradientCorrection ? Vec<Dim>(kernelCorrection_[c].transpose() * gradW) : gradW;
-    }
-    // (grad q / rho)_a = sum_b m_b (q_a/rho_a^2 L_a^T + q_b/rho_b^2 L_b^T) grad_a W_ab, the
-    // symmetric gradient of paper eq. 5 (L = I without gradientCorrection).
-    Vec<Dim> symmetricGradient(const Simulation<Dim>& sim, std::size_t a, const std::vector<double>& q) const
-    {
-        const auto& nl = sim.neighbours;
-        const auto& m = sim.particles[sim.fields.mass];
-        const auto& rho = sim.particles[sim.fields.density];
-        Vec<Dim> g = Vec<Dim>::Zero();
-        const double qa = q[a] / (rho[a] * rho[a]);
-        for (auto k = nl.offset[a]; k < nl.offset[a + 1]; ++k) {
-            const int b = nl.neighbour[k];
-            g += m[b] * (qa * correctedGradient(a, nl.gradW[k]) + q[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[k]));
-        }
-        return g;
+        return {sim.neighbours, sim.particles[sim.fields.mass], sim.particles[sim.fields.density], kernelGradient_};
     }
     // The divergence the projection aims at instead of 0 (densityInvariance alpha > 0):
     // alpha (n_a - n0_a) / (n0_a dt), n the Shepard sum sum_b V_b W_ab (a number density) and
@@ -96,7 +80,18 @@ private:
         const double n0 = (*referenceShepard_)[a];
         return settings_.densityInvariance * (sim.freeSurface.shepard()[a] - n0) / (n0 * dt);
     }
+    // The stages of project(), in order.
+    void measureDivergence(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U);
+    bool assembleApproximate(const Simulation<Dim>& sim, const std::vector<double>& p, double dt, std::size_t pinned);
+    void removeNullSpace(std::size_t pinned);
     void assembleExact(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U, double dt, std::size_t pinned);
+    void solve(bool patternChanged);
+    double gaugeShift(const std::vector<double>& p, std::size_t pinned) const;
+    void updatePressure(std::vector<double>& p, const std::vector<double>& mu, double shift);
+    void correctVelocity(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<double>& p, double dt,
+                         const std::vector<char>& fixed);
+    void addArtificialStress(const Simulation<Dim>& sim, std::size_t a, const std::vector<double>& p, double inverseWdx,
+                             Vec<Dim>& g) const;
 
     FlowSettings settings_;
     std::unique_ptr<LinearSolver> solver_;
@@ -105,11 +100,8 @@ private:
     Eigen::VectorXd rhs_, x_;
     std::vector<Vec<Dim>> correction_;
     std::vector<double> increment_;  // the pressure the correction step takes the gradient of
-    std::vector<Matrix> kernelCorrection_;
-    std::vector<Eigen::Triplet<double>> triplets_;     // exact projection: M^(1/2) G
-    Eigen::SparseMatrix<double, Eigen::RowMajor> scaledGradient_;
-    SparseMatrix exactMatrix_;                         // G^T M G
-    Eigen::VectorXd scaledVelocity_;                   // M^(1/2) u** / dt  // L_a = M_a^-1 (gradientCorrection on)
+    KernelGradient<Dim> kernelGradient_;  // L_a = M_a^-1 (gradientCorrection on)
+    ExactProjectionMatrix<Dim> exactMatrix_;  // G^T M G (projection exact)
     const std::vector<double>* referenceShepard_ = nullptr;  // set per project() with densityInvariance
     SolveReport report_;
     bool closed_ = false;

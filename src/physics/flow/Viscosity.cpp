@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+#include "operators/Laplacian.hpp"
 
 namespace spherule {
 
@@ -40,7 +43,7 @@ void Viscosity<Dim>::update(const Simulation<Dim>& sim, const std::vector<double
             if (muAB > 0) {
                 active = true;
                 if (laplacian)
-                    c = 2.0 * muAB * V[a] * V[b] * nl.F[p];  // SPEC.md section 2, paper eq. 8
+                    c = laplacianWeight(2.0 * muAB * V[a] * V[b], nl.F[p]);  // SPEC.md section 2, paper eq. 8
                 else
                     c = 2.0 * (Dim + 2) * V[a] * V[b] * muAB * nl.F[p] / (nl.r[p] * nl.r[p]);
             }
@@ -117,23 +120,33 @@ template <int Dim>
 void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt)
 {
     Stopwatch watch;
+    const bool patternChanged = assembleImplicit(sim, dt);
+    assemblySeconds_ += watch.seconds();
+
+    watch.restart();
+    solver_->compute(matrix_.matrix(), patternChanged);
+    solveImplicit(U, dt);
+    solveSeconds_ += watch.seconds();
+}
+
+// m_a/dt on the diagonal less the operator (scalar for laplacian, Dim x Dim blocks for
+// momentumConserving); fixed particles are rows u = 0. Returns whether the pattern changed.
+template <int Dim>
+bool Viscosity<Dim>::assembleImplicit(const Simulation<Dim>& sim, double dt)
+{
     const auto& nl = sim.neighbours;
-    const std::size_t n = U.size();
+    const std::size_t n = nl.particles();
     const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
-    const int B = laplacian ? 1 : Dim;
-    const bool patternChanged = matrix_.build(nl.offset, nl.neighbour, B);
+    const bool patternChanged = matrix_.build(nl.offset, nl.neighbour, laplacian ? 1 : Dim);
     double* values = matrix_.values();
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         const double diagonalMass = mass_[a] / dt;
         if (laplacian) {
-            double diagonal = diagonalMass;
-            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
-                const int b = nl.neighbour[p];
-                diagonal -= coefficient_[p];
-                // A fixed neighbour's u = 0 is known: its coupling leaves the matrix.
-                values[matrix_.pairSlot(p, 0, 0)] = (fixed_[a] || fixed_[b]) ? 0.0 : coefficient_[p];
-            }
+            // A fixed neighbour's u = 0 is known: its coupling leaves the matrix.
+            const double diagonal = assembleLaplacianRow(
+                nl, a, matrix_, diagonalMass, [&](std::int64_t p, int) { return coefficient_[p]; },
+                [&](int b) { return fixed_[a] || fixed_[b]; });
             values[matrix_.diagonalSlot(a, 0, 0)] = fixed_[a] ? diagonalMass : diagonal;
         } else {
             Eigen::Matrix<double, Dim, Dim> diagonal = diagonalMass * Eigen::Matrix<double, Dim, Dim>::Identity();
@@ -150,11 +163,16 @@ void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
                 for (int j = 0; j < Dim; ++j) values[matrix_.diagonalSlot(a, i, j)] = diagonal(j, i);
         }
     }
-    assemblySeconds_ += watch.seconds();
+    return patternChanged;
+}
 
-    watch.restart();
-    solver_->compute(matrix_.matrix(), patternChanged);
-    const auto size = static_cast<Eigen::Index>(n) * B;
+// U := the solution: per component on the one scalar matrix (laplacian), or one block solve.
+template <int Dim>
+void Viscosity<Dim>::solveImplicit(std::vector<Vec<Dim>>& U, double dt)
+{
+    const std::size_t n = U.size();
+    const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
+    const auto size = static_cast<Eigen::Index>(n) * (laplacian ? 1 : Dim);
     rhs_.resize(size);
     x_.resize(size);
     int iterations = 0;
@@ -185,7 +203,6 @@ void Viscosity<Dim>::implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Di
     }
     report_.iterations = iterations;
     report_.residual = residual;
-    solveSeconds_ += watch.seconds();
     ++solves_;
     iterations_ += iterations;
     solved_ = true;

@@ -62,6 +62,8 @@ private:
     void explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart,
                       double dt);
     void implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+    bool assembleImplicit(const Simulation<Dim>& sim, double dt);
+    void solveImplicit(std::vector<Vec<Dim>>& U, double dt);
 
     FlowSettings settings_;
     std::unique_ptr<LinearSolver> solver_;

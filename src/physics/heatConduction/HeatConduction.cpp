@@ -8,6 +8,7 @@
 
 #include "core/Format.hpp"
 #include "io/Dictionary.hpp"
+#include "operators/Laplacian.hpp"
 
 namespace spherule {
 
@@ -125,7 +126,7 @@ void HeatConduction<Dim>::rebuildWeights(Simulation<Dim>& sim)
         Vec<Dim> gradSum = Vec<Dim>::Zero();
         for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
             const int b = nl.neighbour[p];
-            const double w = V[b] * pairConductivity(ka, conductivity_[b]) * nl.F[p];
+            const double w = laplacianWeight(V[b] * pairConductivity(ka, conductivity_[b]), nl.F[p]);
             weight_[p] = w;
             sum += w;
             absSum += std::abs(w);
