@@ -3,9 +3,9 @@
 //   (div(c grad f))_a ~ sum_b w_ab (f_a - f_b),  w_ab = c_ab F_ab,
 // F_ab = r_ab . grad_a W_ab / (r^2 + eta^2) <= 0 cached on the neighbour list. Heat (paper
 // eq. 13: c_ab = V_b k_ab), the approximate PPE (paper eq. 10: c_ab = V_a V_b 4/(rho_a + rho_b),
-// row-scaled by V_a) and the laplacian viscous operator (paper eq. 8: c_ab = 2 mu_ab V_a V_b,
-// row-scaled by m_a) share it; each forms c_ab in its own order, the rounding the outputs
-// were validated with. Inline: these run once per pair.
+// the row scaling V_a included) and the laplacian viscous operator (paper eq. 8:
+// c_ab = 2 mu_ab V_a V_b, the row scaling m_a included) share it; each forms c_ab in its own
+// order, the rounding the outputs were validated with. Inline: these run once per pair.
 #include <cstddef>
 
 #include "neighbours/NeighbourList.hpp"
