@@ -12,7 +12,6 @@ add_library(spherule_physics
     phaseChange/EffectiveCapacity.cpp
     phaseChange/Enthalpy.cpp
     flow/FlowSettings.cpp
-    flow/PairMatrix.cpp
     flow/Viscosity.cpp
     flow/PressureProjection.cpp
     flow/FlowGuard.cpp

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
+#include "operators/PairMatrix.hpp"
 #include "physics/Simulation.hpp"
 #include "physics/flow/FlowSettings.hpp"
-#include "physics/flow/PairMatrix.hpp"
 
 namespace spherule {
 
@@ -62,6 +62,8 @@ private:
     void explicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<Vec<Dim>>& uStart,
                       double dt);
     void implicitStep(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, double dt);
+    bool assembleImplicit(const Simulation<Dim>& sim, double dt);
+    void solveImplicit(std::vector<Vec<Dim>>& U, double dt);
 
     FlowSettings settings_;
     std::unique_ptr<LinearSolver> solver_;
