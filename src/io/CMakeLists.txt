@@ -1,6 +1,7 @@
 add_library(spherule_io
     Dimensions.cpp
     Dictionary.cpp
+    SettingsTable.cpp
     DictionaryParser.cpp
     DictionaryEditor.cpp
     PointTable.cpp

@@ -1,0 +1,2 @@
+spherule_unit_test(test_settingsTable SettingsTableTest.cpp)
+target_link_libraries(test_settingsTable PRIVATE spherule_io)
