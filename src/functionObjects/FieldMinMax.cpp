@@ -5,12 +5,25 @@
 
 namespace spherule {
 
+const SettingsTable<FieldMinMaxSettings>& fieldMinMaxTable()
+{
+    SettingInfo fields{"fields", SettingType::list, {}, {}, dim::any, "", "",
+                       "the fields to monitor, e.g. `(T U)` (vectors: the magnitude); the active models define them"};
+    static const SettingsTable<FieldMinMaxSettings> table =
+        SettingsTable<FieldMinMaxSettings>("functions.fieldMinMax", "system/controlDict",
+                                           "`type fieldMinMax;`: minimum and maximum of fields.")
+            .custom(fields, [](const Dictionary& d, FieldMinMaxSettings& s) { s.fields = d.getWordList("fields"); })
+            .required();
+    return table;
+}
+
 namespace {
 template <int Dim>
-std::vector<std::string> columnsFor(const Dictionary& dict, const ParticleSet<Dim>& particles)
+std::vector<std::string> columnsFor(const Dictionary& dict, const FieldMinMaxSettings& settings,
+                                    const ParticleSet<Dim>& particles)
 {
     std::vector<std::string> columns;
-    for (const std::string& f : dict.getWordList("fields")) {
+    for (const std::string& f : settings.fields) {
         if (!particles.findScalar(f) && !particles.findVector(f) && !particles.findInt(f))
             throw dict.error("fields", "no field '" + f + "' in this case (the active models define it)");
         columns.push_back("min(" + f + ")");
@@ -18,15 +31,23 @@ std::vector<std::string> columnsFor(const Dictionary& dict, const ParticleSet<Di
     }
     return columns;
 }
+
+FieldMinMaxSettings readSettings(const Dictionary& dict)
+{
+    FieldMinMaxSettings s;
+    fieldMinMaxTable().read(dict, s, executionControlTable().keys());
+    return s;
+}
 }  // namespace
 
 template <int Dim>
 FieldMinMax<Dim>::FieldMinMax(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                               const ParticleSet<Dim>& particles)
-    : FunctionObject<Dim>(std::move(name), dict), out_(file, columnsFor(dict, particles))
+    : FunctionObject<Dim>(std::move(name), dict, fieldMinMaxTable().keys()),
+      settings_(readSettings(dict)),
+      out_(file, columnsFor(dict, settings_, particles))
 {
-    dict.checkKeywords({"type", "fields", "writeControl", "writeInterval"});
-    for (const std::string& f : dict.getWordList("fields"))
+    for (const std::string& f : settings_.fields)
         fields_.push_back({particles.findScalar(f), particles.findVector(f), particles.findInt(f)});
     row_.resize(2 * fields_.size());
 }

@@ -8,6 +8,11 @@
 
 namespace spherule {
 
+struct FieldMinMaxSettings {
+    std::vector<std::string> fields;
+};
+const SettingsTable<FieldMinMaxSettings>& fieldMinMaxTable();
+
 template <int Dim>
 class FieldMinMax : public FunctionObject<Dim> {
 public:
@@ -16,6 +21,7 @@ public:
 
 private:
     void write(const FunctionObjectContext<Dim>& context) override;
+    FieldMinMaxSettings settings_;
     struct Selected {
         std::optional<ScalarField> scalar;
         std::optional<VectorField> vector;

@@ -24,23 +24,51 @@ bool ExecutionControl::due(double time, long long timeIndex, bool writeTime)
     return false;
 }
 
-template <int Dim>
-FunctionObject<Dim>::FunctionObject(std::string name, const Dictionary& dict) : name_(std::move(name))
+const std::vector<std::string>& functionObjectTypes()
 {
-    const std::string mode =
-        dict.getChoiceOr("writeControl", {"timeStep", "writeTime", "adjustableRunTime", "runTime"}, "timeStep");
-    if (mode == "timeStep") {
-        control_.mode = ExecutionControl::Mode::timeStep;
-        const long long n = dict.getIntOr("writeInterval", 1);
-        if (n < 1) throw dict.error("writeInterval", "must be a step count of at least 1");
-        control_.interval = static_cast<double>(n);
-    } else if (mode == "writeTime") {
-        control_.mode = ExecutionControl::Mode::writeTime;
-    } else {
-        control_.mode = ExecutionControl::Mode::runTime;
-        control_.interval = dict.getScalar("writeInterval", dim::time);
-        if (!(control_.interval > 0)) throw dict.error("writeInterval", "must be positive");
-    }
+    static const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy", "shape"};
+    return types;
+}
+
+const SettingsTable<ExecutionControl>& executionControlTable()
+{
+    using C = ExecutionControl;
+    using Mode = ExecutionControl::Mode;
+    SettingInfo type{"type", SettingType::choice, functionObjectTypes(), {}, dim::any, "", "required",
+                     "the function object (one section each below)"};
+    SettingInfo interval{"writeInterval", SettingType::scalar, {}, {}, dim::time, "", "1",
+                         "timeStep: a step count >= 1; adjustableRunTime, runTime: a time > 0 (s), required"};
+    static const SettingsTable<C> table =
+        SettingsTable<C>("functions", "system/controlDict",
+                         "`functions { name { type X; ... } }`: the entries every function object takes.")
+            .custom(type, [](const Dictionary&, C&) {})  // read by createFunctionObjects
+            .choice("writeControl", &C::mode,
+                    Choices<Mode>{{"timeStep", Mode::timeStep},
+                                  {"writeTime", Mode::writeTime},
+                                  {"adjustableRunTime", Mode::runTime},
+                                  {"runTime", Mode::runTime}},
+                    "every writeInterval steps, with the field output, or at the first step at or past each "
+                    "multiple of writeInterval")
+            .custom(interval, [](const Dictionary& d, C& c) {
+                if (c.mode == Mode::timeStep) {
+                    const long long n = d.getInt("writeInterval");
+                    if (n < 1) throw d.error("writeInterval", "must be a step count of at least 1");
+                    c.interval = static_cast<double>(n);
+                } else if (c.mode == Mode::runTime) {
+                    c.interval = d.getScalar("writeInterval", dim::time);
+                    if (!(c.interval > 0)) throw d.error("writeInterval", "must be positive");
+                }
+            });
+    return table;
+}
+
+template <int Dim>
+FunctionObject<Dim>::FunctionObject(std::string name, const Dictionary& dict, const std::vector<std::string>& ownKeys)
+    : name_(std::move(name))
+{
+    executionControlTable().read(dict, control_, ownKeys);
+    if (control_.mode == ExecutionControl::Mode::runTime && !dict.found("writeInterval"))
+        throw dict.error("writeInterval", "missing required entry");
 }
 
 template <int Dim>
@@ -59,7 +87,7 @@ std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Di
     std::vector<std::unique_ptr<FunctionObject<Dim>>> objects;
     if (!controlDict.found("functions")) return objects;
     const Dictionary& functions = controlDict.subDict("functions");
-    const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy", "shape"};
+    const std::vector<std::string>& types = functionObjectTypes();
     for (const std::string& name : functions.keys()) {
         if (!functions.isDict(name)) throw functions.error(name, "expected a function-object sub-dictionary");
         const Dictionary& dict = functions.subDict(name);

@@ -8,6 +8,7 @@
 
 #include "io/DatWriter.hpp"
 #include "io/Dictionary.hpp"
+#include "io/SettingsTable.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourList.hpp"
 #include "operators/FreeSurface.hpp"
@@ -45,6 +46,10 @@ struct ExecutionControl {
     bool due(double time, long long timeIndex, bool writeTime);
 };
 
+// The entries every function object takes (type, writeControl, writeInterval; CASES.md).
+const SettingsTable<ExecutionControl>& executionControlTable();
+const std::vector<std::string>& functionObjectTypes();
+
 // A .dat table created at its first row: constructing every function object (and so
 // checking all their settings) writes nothing.
 class LazyDatWriter {
@@ -75,7 +80,8 @@ public:
     void execute(const FunctionObjectContext<Dim>& context);
 
 protected:
-    FunctionObject(std::string name, const Dictionary& dict);
+    // Reads the execution control; `ownKeys` are the entries the derived object reads.
+    FunctionObject(std::string name, const Dictionary& dict, const std::vector<std::string>& ownKeys = {});
     virtual void write(const FunctionObjectContext<Dim>& context) = 0;
     const std::string name_;
     ExecutionControl control_;

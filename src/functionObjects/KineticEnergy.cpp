@@ -24,7 +24,6 @@ KineticEnergy<Dim>::KineticEnergy(std::string name, const Dictionary& dict, cons
       velocity_(velocityOf(dict, particles)),
       out_(file, {"kineticEnergy", "maxSpeed"})
 {
-    dict.checkKeywords({"type", "writeControl", "writeInterval"});
 }
 
 template <int Dim>

@@ -104,11 +104,19 @@ const std::vector<BodyShape<Dim>>& ShapeMeasure<Dim>::measure(const std::vector<
 }
 
 namespace {
+const Choices<ShapeSettings::Selection>& selectionChoices()
+{
+    using S = ShapeSettings::Selection;
+    static const Choices<S> c{{"all", S::all}, {"liquid", S::liquid}, {"solid", S::solid}};
+    return c;
+}
+
 template <int Dim>
-std::optional<IntField> phaseOf(const Dictionary& dict, const std::string& selection, const ParticleSet<Dim>& particles,
+std::optional<IntField> phaseOf(const Dictionary& dict, ShapeSettings::Selection select, const ParticleSet<Dim>& particles,
                                 const SphGeometry<Dim>& geometry)
 {
-    if (selection == "all") return std::nullopt;
+    if (select == ShapeSettings::Selection::all) return std::nullopt;
+    const std::string selection = choiceName(selectionChoices(), select);
     const auto phase = particles.findInt("phase");
     if (!phase || !geometry.phaseActive)
         throw dict.error("select", "select " + selection +
@@ -116,6 +124,19 @@ std::optional<IntField> phaseOf(const Dictionary& dict, const std::string& selec
     return phase;
 }
 }  // namespace
+
+const SettingsTable<ShapeSettings>& shapeTable()
+{
+    static const SettingsTable<ShapeSettings> table =
+        SettingsTable<ShapeSettings>("functions.shape", "system/controlDict",
+                                     "`type shape;`: the rounding monitor (below).")
+            .choice("select", &ShapeSettings::select, selectionChoices(),
+                    "the particles measured; liquid or solid need phase change or flow on")
+            .defaultText("liquid when phase change or flow is on, else all")
+            .switchSetting("perBody", &ShapeSettings::perBody,
+                           "measure each connected body of the selected particles, or all of them together");
+    return table;
+}
 
 template <int Dim>
 std::vector<std::string> Shape<Dim>::columns()
@@ -132,18 +153,15 @@ std::vector<std::string> Shape<Dim>::columns()
 template <int Dim>
 Shape<Dim>::Shape(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                   const ParticleSet<Dim>& particles, const SphGeometry<Dim>& geometry)
-    : FunctionObject<Dim>(std::move(name), dict),
+    : FunctionObject<Dim>(std::move(name), dict, shapeTable().keys()),
       mass_(*particles.findScalar("m")),
       density_(*particles.findScalar("rho")),
       measure_(geometry),
       out_(file, columns())
 {
-    dict.checkKeywords({"type", "writeControl", "writeInterval", "select", "perBody"});
-    const std::string selection =
-        dict.getChoiceOr("select", {"all", "liquid", "solid"}, geometry.phaseActive ? "liquid" : "all");
-    selection_ = selection == "all" ? Selection::all : selection == "liquid" ? Selection::liquid : Selection::solid;
-    phase_ = phaseOf(dict, selection, particles, geometry);
-    perBody_ = dict.getSwitchOr("perBody", true);
+    settings_.select = geometry.phaseActive ? Selection::liquid : Selection::all;
+    shapeTable().read(dict, settings_, executionControlTable().keys());
+    phase_ = phaseOf(dict, settings_.select, particles, geometry);
     row_.resize(out_.columns().size());
 }
 
@@ -158,10 +176,10 @@ void Shape<Dim>::write(const FunctionObjectContext<Dim>& context)
     selected_.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
         volume_[a] = m[a] / rho[a];
-        selected_[a] = selection_ == Selection::all ||
-                       (p[*phase_][a] == 1) == (selection_ == Selection::liquid);  // 0 solid, 1 liquid
+        selected_[a] = settings_.select == Selection::all ||
+                       (p[*phase_][a] == 1) == (settings_.select == Selection::liquid);  // 0 solid, 1 liquid
     }
-    const auto& shapes = measure_.measure(p.positions(), volume_, selected_, perBody_);
+    const auto& shapes = measure_.measure(p.positions(), volume_, selected_, settings_.perBody);
     if (shapes.empty()) {  // nothing selected: one row of zeros keeps the time in the table
         std::fill(row_.begin(), row_.end(), 0.0);
         out_.write(context.time, row_);

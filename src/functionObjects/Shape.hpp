@@ -67,6 +67,12 @@ private:
     std::vector<BodyShape<Dim>> shapes_;
 };
 
+struct ShapeSettings {
+    enum class Selection { all, liquid, solid } select = Selection::all;
+    bool perBody = true;
+};
+const SettingsTable<ShapeSettings>& shapeTable();
+
 template <int Dim>
 class Shape : public FunctionObject<Dim> {
 public:
@@ -77,8 +83,8 @@ public:
 
 private:
     void write(const FunctionObjectContext<Dim>& context) override;
-    enum class Selection { all, liquid, solid } selection_;
-    bool perBody_;
+    using Selection = ShapeSettings::Selection;
+    ShapeSettings settings_;
     ScalarField mass_, density_;
     std::optional<IntField> phase_;
     ShapeMeasure<Dim> measure_;

@@ -36,7 +36,6 @@ VolumeIntegrate<Dim>::VolumeIntegrate(std::string name, const Dictionary& dict, 
       velocity_(particles.findVector("U")),
       out_(file, columns(particles))
 {
-    dict.checkKeywords({"type", "writeControl", "writeInterval"});
     row_.resize(out_.columns().size());
 }
 

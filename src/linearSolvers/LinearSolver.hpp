@@ -12,6 +12,8 @@
 namespace spherule {
 
 class Dictionary;
+template <class T>
+class SettingsTable;
 
 // Column-major with int indices: what CHOLMOD and UMFPACK take without a copy.
 using SparseMatrix = Eigen::SparseMatrix<double>;
@@ -36,6 +38,8 @@ struct LinearSolverSettings {
 // incompleteCholesky, a direct solver with a preconditioner), tolerance <= 0 and maxIter < 1
 // are errors located at the entry.
 LinearSolverSettings readLinearSolverSettings(const Dictionary& dict);
+// Its table (io/SettingsTable.hpp; CASES.md): the rules across entries stay in the reader.
+const SettingsTable<LinearSolverSettings>& linearSolverSettingsTable();
 
 // Throws spherule::Error (unlocated) for the same mistakes in programmatically built settings.
 // A direct solver ignores `preconditioner` here (the struct's default names one).

@@ -1,49 +1,57 @@
 // system/sphSolution sub-dictionaries p, U, T (CASES.md settings table).
-#include <climits>
-
 #include "io/Dictionary.hpp"
+#include "io/SettingsTable.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "linearSolvers/LinearSolverDetail.hpp"
 
 namespace spherule {
 
+const SettingsTable<LinearSolverSettings>& linearSolverSettingsTable()
+{
+    using S = LinearSolverSettings;
+    SettingInfo preconditioner{"preconditioner", SettingType::choice, detail::preconditionerNames(), {}, dim::any, "",
+                               "incompleteCholesky (ILUT for BiCGSTAB, none for the direct solvers)",
+                               "amg: hypre's BoomerAMG, one V-cycle per CG iteration, CG only (iterations flat in N, "
+                               "bench/linearSolvers)"};
+    static const SettingsTable<S> table =
+        SettingsTable<S>("sphSolution.solver", "system/sphSolution",
+                         "`p { }`, `U { }`, `T { }`: the linear solver of each system.")
+            .word("solver", &S::solver, detail::linearSolverNames(), "Krylov (CG, BiCGSTAB) or direct (CHOLMOD, UMFPACK)")
+            .custom(preconditioner,
+                    [](const Dictionary& d, S& s) {
+                        if (!detail::isDirectSolver(s.solver)) {
+                            s.preconditioner = d.getChoice("preconditioner", detail::preconditionerNames());
+                        } else if (d.getWord("preconditioner") != "none") {
+                            throw d.error("preconditioner", s.solver +
+                                                                " is a direct solver and takes no preconditioner "
+                                                                "(remove the entry or write none)");
+                        }
+                    },
+                    [](const S& s) { return s.preconditioner; })
+            .scalar("tolerance", &S::tolerance, dim::any, "-", range::positive("(a relative residual |b - Ax|/|b|)"),
+                    "relative residual |b - Ax|/|b| a solve must reach")
+            .integer("maxIter", &S::maxIter, range::atLeast(1), "iterative solvers: most iterations per solve")
+            .integer("reusePreconditioner", &S::reusePreconditioner, range::atLeast(0, "(0: rebuild at every step)"),
+                     "iterative solvers: steps that may keep the preconditioner built for an earlier matrix (rebuilt "
+                     "early when a solve needs more than twice the iterations of its first solve)");
+    return table;
+}
+
 LinearSolverSettings readLinearSolverSettings(const Dictionary& dict)
 {
-    dict.checkKeywords({"solver", "preconditioner", "tolerance", "maxIter", "reusePreconditioner"});
     LinearSolverSettings settings;
-    settings.solver = dict.getChoiceOr("solver", detail::linearSolverNames(), settings.solver);
-
+    linearSolverSettingsTable().read(dict, settings);
     if (detail::isDirectSolver(settings.solver)) {
         settings.preconditioner = "none";
-        if (dict.found("preconditioner") && dict.getWord("preconditioner") != "none")
-            throw dict.error("preconditioner", settings.solver +
-                                                   " is a direct solver and takes no preconditioner "
-                                                   "(remove the entry or write none)");
     } else {
-        settings.preconditioner = dict.getChoiceOr("preconditioner", detail::preconditionerNames(),
-                                                   detail::defaultPreconditioner(settings.solver));
-        if (const std::string why = detail::incompatibility(settings.solver, settings.preconditioner);
-            !why.empty())
+        if (!dict.found("preconditioner")) settings.preconditioner = detail::defaultPreconditioner(settings.solver);
+        if (const std::string why = detail::incompatibility(settings.solver, settings.preconditioner); !why.empty())
             throw dict.error(dict.found("preconditioner") ? "preconditioner" : "solver", why);
     }
-
-    settings.tolerance = dict.getScalarOr("tolerance", settings.tolerance);
-    if (!(settings.tolerance > 0))
-        throw dict.error("tolerance", "must be positive (a relative residual |b - Ax|/|b|)");
-
-    const long long maxIter = dict.getIntOr("maxIter", settings.maxIter);
-    if (maxIter < 1) throw dict.error("maxIter", "must be at least 1");
-    if (maxIter > INT_MAX) throw dict.error("maxIter", "must be at most " + std::to_string(INT_MAX));
-    settings.maxIter = static_cast<int>(maxIter);
-
-    const long long reuse = dict.getIntOr("reusePreconditioner", settings.reusePreconditioner);
-    if (reuse < 0) throw dict.error("reusePreconditioner", "must be at least 0 (0: rebuild at every step)");
-    if (reuse > INT_MAX) throw dict.error("reusePreconditioner", "must be at most " + std::to_string(INT_MAX));
-    if (reuse > 0 && detail::isDirectSolver(settings.solver))
+    if (settings.reusePreconditioner > 0 && detail::isDirectSolver(settings.solver))
         throw dict.error("reusePreconditioner", settings.solver +
                                                     " is a direct solver: it factorises every new matrix "
                                                     "(remove the entry)");
-    settings.reusePreconditioner = static_cast<int>(reuse);
     return settings;
 }
 

@@ -9,7 +9,6 @@ namespace {
 ModelSwitch readSwitch(const Dictionary& dict, const std::string& key)
 {
     ModelSwitch s;
-    if (!dict.found(key)) return s;
     if (dict.isDict(key)) {
         s.on = true;
         s.options = dict.subDict(key);
@@ -19,10 +18,15 @@ ModelSwitch readSwitch(const Dictionary& dict, const std::string& key)
     return s;
 }
 
-void requirePositive(const Dictionary& dict, const std::string& key, double value)
+// `off`, `on` or `{ options }` (the options are read by the model's own table).
+SettingInfo modelInfo(const std::string& key, const std::string& optionsTable, std::string description)
 {
-    if (!(value > 0)) throw dict.error(key, "must be positive, got " + std::to_string(value));
+    SettingInfo info{key, SettingType::model, {}, {}, dim::any, "", "off", std::move(description)};
+    info.table = optionsTable;
+    return info;
 }
+
+std::string modelText(const ModelSwitch& s) { return s.on ? "on" : "off"; }
 
 }  // namespace
 
@@ -34,20 +38,37 @@ Dictionary readCaseDictionary(const std::filesystem::path& caseDir, const std::s
     return Dictionary::read(file, relative);
 }
 
+const SettingsTable<PhysicsProperties>& physicsPropertiesTable()
+{
+    using P = PhysicsProperties;
+    const auto model = [](const std::string& key, ModelSwitch P::*member) {
+        return [key, member](const Dictionary& d, P& p) { p.*member = readSwitch(d, key); };
+    };
+    const auto text = [](ModelSwitch P::*member) { return [member](const P& p) { return modelText(p.*member); }; };
+    static const SettingsTable<P> table =
+        SettingsTable<P>("physicsProperties", "constant/physicsProperties", "Which models are on, with their options.")
+            .integer("dimension", &P::dimension, SettingRange{2.0, 3.0, false, false, "must be 2 or 3", {}},
+                     "2 or 3: the dimension every geometry class is instantiated for")
+            .required()
+            .custom(modelInfo("heatTransfer", "heatTransfer", "heat conduction, paper eq. 13 (SPEC.md 2-4)"),
+                    model("heatTransfer", &P::heatTransfer), text(&P::heatTransfer))
+            .custom(modelInfo("phaseChange", "phaseChange", "melting and solidification (SPEC.md 4); needs heatTransfer on"),
+                    model("phaseChange", &P::phaseChange), text(&P::phaseChange))
+            .custom(modelInfo("flow", "flow", "incompressible flow (SPEC.md 5-7)"), model("flow", &P::flow), text(&P::flow))
+            .custom(modelInfo("surfaceTension", "",
+                              "pairwise cohesion (SPEC.md 8); needs flow on, and a liquid particle or phase change on"),
+                    model("surfaceTension", &P::surfaceTension), text(&P::surfaceTension))
+            .custom(modelInfo("gravity", "", "body force g of constant/g; needs flow on"), model("gravity", &P::gravity),
+                    text(&P::gravity));
+    return table;
+}
+
 PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir)
 {
     const Dictionary dict = readCaseDictionary(caseDir, "constant/physicsProperties");
-    dict.checkKeywords({"dimension", "heatTransfer", "phaseChange", "flow", "surfaceTension", "gravity"});
     PhysicsProperties p;
     p.where = dict.where();
-    const long long dimension = dict.getInt("dimension");
-    if (dimension != 2 && dimension != 3) throw dict.error("dimension", "must be 2 or 3");
-    p.dimension = static_cast<int>(dimension);
-    p.heatTransfer = readSwitch(dict, "heatTransfer");
-    p.phaseChange = readSwitch(dict, "phaseChange");
-    p.flow = readSwitch(dict, "flow");
-    p.surfaceTension = readSwitch(dict, "surfaceTension");
-    p.gravity = readSwitch(dict, "gravity");
+    physicsPropertiesTable().read(dict, p);
     if (p.phaseChange.on && !p.heatTransfer.on)
         throw dict.error("phaseChange", "phase change needs heatTransfer on");
     if (p.surfaceTension.on && !p.flow.on)
@@ -55,68 +76,145 @@ PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir)
     return p;
 }
 
+const SettingsTable<SphSchemes>& freeSurfaceSchemesTable()
+{
+    static const SettingsTable<SphSchemes> table =
+        SettingsTable<SphSchemes>("sphSchemes.freeSurface", "system/sphSchemes",
+                                  "`freeSurface { }`: the narrow-band gate of the free-surface terms (SPEC.md 3).")
+            .scalar("shepardThreshold", &SphSchemes::shepardThreshold, dim::none, "-", range::open(0, 1),
+                    "a particle whose Shepard sum lies below this is a surface particle")
+            .scalar("bandWidthByDx", &SphSchemes::bandWidthByDx, dim::none, "-", range::nonNegative(),
+                    "width of the band behind the surface where the deficiency terms act, in dx")
+            .defaultText("support/dx - 1.5 (1.5 for quintic h = dx)");
+    return table;
+}
+
+const SettingsTable<TimeStepFactors>& timeStepTable()
+{
+    using F = TimeStepFactors;
+    SettingInfo capillaryViscous{"capillaryViscous", SettingType::list, {}, {}, dim::none, "-", "(0.0099 0)",
+                                 "(c1 c2) of Galusinski & Vigneaux 2008; with implicit viscosity the surface-tension "
+                                 "limit is the larger of capillary and this (SPEC.md 8)"};
+    static const SettingsTable<F> table =
+        SettingsTable<F>("sphSchemes.timeStep", "system/sphSchemes",
+                         "`timeStep { }`: factors on each time-step limit of SPEC.md 9.")
+            .scalar("cfl", &F::cfl, dim::none, "-", range::positive(), "factor on h / max |u|")
+            .scalar("force", &F::force, dim::none, "-", range::positive(), "factor on sqrt(h / max |f|)")
+            .scalar("capillary", &F::capillary, dim::none, "-", range::positive(),
+                    "factor on Morris's sqrt(rho h^3 / (2 pi sigma))")
+            .custom(capillaryViscous,
+                    [](const Dictionary& d, F& f) {
+                        const auto c = d.getScalarList("capillaryViscous");
+                        if (c.size() != 2) throw d.error("capillaryViscous", "expected two constants (c1 c2)");
+                        f.capillaryViscous = {c[0], c[1]};
+                    },
+                    [](const F& f) {
+                        return "(" + formatNumber(f.capillaryViscous[0]) + " " + formatNumber(f.capillaryViscous[1]) + ")";
+                    })
+            .notLogged()
+            .scalar("viscous", &F::viscous, dim::none, "-", range::positive(),
+                    "factor on the Gershgorin bound of the assembled viscous operator (explicit viscosity)")
+            .scalar("heat", &F::heat, dim::none, "-", range::positive(),
+                    "factor on the Gershgorin bound of the assembled heat operator (explicit heat)")
+            .scalar("latentBand", &F::latentBand, dim::none, "-", range::positive(),
+                    "at most this fraction of the melting band dT per step")
+            .scalar("maxGrowth", &F::maxGrowth, dim::none, "-", range::atLeast(1), "largest dt ratio between steps");
+    return table;
+}
+
+const SettingsTable<SphSchemes>& sphSchemesTable()
+{
+    Choices<KernelType> kernels;
+    for (const std::string& name : kernelNames()) kernels.emplace_back(name, kernelTypeFromName(name));
+    static const SettingsTable<SphSchemes> table =
+        SettingsTable<SphSchemes>("sphSchemes", "system/sphSchemes",
+                                  "The SPH discretisation; the file is optional (every entry has a default).")
+            .choice("kernel", &SphSchemes::kernel, kernels, "smoothing kernel W (SPEC.md 1)")
+            .scalar("hByDx", &SphSchemes::hByDx, dim::none, "-", range::positive(),
+                    "smoothing length h in initial spacings dx")
+            .scalar("eta2ByH2", &SphSchemes::eta2ByH2, dim::none, "-", range::nonNegative(),
+                    "eta^2 / h^2, the regularisation of 1/r^2 in the Laplacians (SPEC.md 0)")
+            .section("freeSurface", freeSurfaceSchemesTable(), "free-surface gate")
+            .subDictionary("timeStep", &SphSchemes::timeStep, timeStepTable(), "time-step factors");
+    return table;
+}
+
 SphSchemes readSphSchemes(const std::filesystem::path& caseDir)
 {
     SphSchemes s;
     const auto file = caseDir / "system/sphSchemes";
     if (!std::filesystem::exists(file)) return s;  // every entry has a default
-    const Dictionary dict = readCaseDictionary(caseDir, "system/sphSchemes");
-    dict.checkKeywords({"kernel", "hByDx", "eta2ByH2", "freeSurface", "timeStep"});
-    const auto names = kernelNames();
-    s.kernel = kernelTypeFromName(dict.getChoiceOr("kernel", names, kernelName(s.kernel)));
-    s.hByDx = dict.getScalarOr("hByDx", s.hByDx, dim::none);
-    requirePositive(dict, "hByDx", s.hByDx);
-    s.eta2ByH2 = dict.getScalarOr("eta2ByH2", s.eta2ByH2, dim::none);
-    if (!(s.eta2ByH2 >= 0)) throw dict.error("eta2ByH2", "must not be negative");
-    if (dict.found("freeSurface")) {
-        const Dictionary& fs = dict.subDict("freeSurface");
-        fs.checkKeywords({"shepardThreshold", "bandWidthByDx"});
-        s.shepardThreshold = fs.getScalarOr("shepardThreshold", s.shepardThreshold, dim::none);
-        if (!(s.shepardThreshold > 0 && s.shepardThreshold < 1))
-            throw fs.error("shepardThreshold", "must lie in (0, 1)");
-        if (fs.found("bandWidthByDx")) {
-            s.bandWidthByDx = fs.getScalar("bandWidthByDx", dim::none);
-            if (!(*s.bandWidthByDx >= 0)) throw fs.error("bandWidthByDx", "must not be negative");
-        }
-    }
-    if (dict.found("timeStep")) {
-        const Dictionary& ts = dict.subDict("timeStep");
-        ts.checkKeywords({"cfl", "force", "capillary", "capillaryViscous", "viscous", "heat", "latentBand",
-                          "maxGrowth"});
-        TimeStepFactors& f = s.timeStep;
-        for (auto [key, value] : {std::pair<const char*, double*>{"cfl", &f.cfl},
-                                  {"force", &f.force},
-                                  {"capillary", &f.capillary},
-                                  {"viscous", &f.viscous},
-                                  {"heat", &f.heat},
-                                  {"latentBand", &f.latentBand},
-                                  {"maxGrowth", &f.maxGrowth}}) {
-            *value = ts.getScalarOr(key, *value, dim::none);
-            requirePositive(ts, key, *value);
-        }
-        if (f.maxGrowth < 1) throw ts.error("maxGrowth", "must be at least 1");
-        if (ts.found("capillaryViscous")) {
-            const auto c = ts.getScalarList("capillaryViscous");
-            if (c.size() != 2) throw ts.error("capillaryViscous", "expected two constants (c1 c2)");
-            f.capillaryViscous = {c[0], c[1]};
-        }
-    }
+    sphSchemesTable().read(readCaseDictionary(caseDir, "system/sphSchemes"), s);
     return s;
+}
+
+const SettingsTable<PhaseTransport>& phaseTransportTable()
+{
+    static const SettingsTable<PhaseTransport> table =
+        SettingsTable<PhaseTransport>("transportProperties.phase", "constant/transportProperties",
+                                      "`solid { }` and `liquid { }`: the properties of each phase.")
+            .scalar("rho", &PhaseTransport::rho, dim::density, "kg/m^3", range::positive(),
+                    "density (particle mass m = rho dx^d)")
+            .required()
+            .scalar("mu", &PhaseTransport::mu, dim::dynamicViscosity, "Pa s", range::nonNegative(), "dynamic viscosity")
+            .defaultText("required with flow on");
+    return table;
+}
+
+const SettingsTable<TransportProperties>& transportPropertiesTable()
+{
+    using T = TransportProperties;
+    static const SettingsTable<T> table =
+        SettingsTable<T>("transportProperties", "constant/transportProperties", "Density and viscosity per phase.")
+            .subDictionary("solid", &T::solid, phaseTransportTable(), "the solid phase")
+            .required("missing required sub-dictionary")
+            .subDictionary("liquid", &T::liquid, phaseTransportTable(), "the liquid phase")
+            .required("missing required sub-dictionary")
+            .choice("viscosityMean", &T::viscosityMean,
+                    Choices<ViscosityMean>{{"harmonic", ViscosityMean::harmonic}, {"arithmetic", ViscosityMean::arithmetic}},
+                    "pair viscosity mu_ab of SPEC.md 2 (harmonic: 0 when either is 0)");
+    return table;
+}
+
+TransportProperties readTransportProperties(const std::filesystem::path& caseDir, bool flowOn)
+{
+    TransportProperties t;
+    t.dict = readCaseDictionary(caseDir, "constant/transportProperties");
+    transportPropertiesTable().read(t.dict, t);
+    if (flowOn)
+        for (const char* phase : {"solid", "liquid"})
+            if (!t.dict.subDict(phase).found("mu"))
+                throw t.dict.subDict(phase).error("mu", "missing required entry (dynamic viscosity, Pa s) with flow on");
+    return t;
 }
 
 PhaseDensities readDensities(const std::filesystem::path& caseDir)
 {
-    const Dictionary dict = readCaseDictionary(caseDir, "constant/transportProperties");
-    dict.checkKeywords({"solid", "liquid", "viscosityMean"});
-    PhaseDensities rho;
-    for (auto [phase, value] : {std::pair<const char*, double*>{"solid", &rho.solid}, {"liquid", &rho.liquid}}) {
-        if (!dict.found(phase)) throw dict.error(phase, "missing required sub-dictionary");
-        const Dictionary& sub = dict.subDict(phase);
-        sub.checkKeywords({"rho", "mu"});
-        *value = sub.getScalar("rho", dim::density);
-        requirePositive(sub, "rho", *value);
-    }
-    return rho;
+    const TransportProperties t = readTransportProperties(caseDir, false);
+    return {t.solid.rho, t.liquid.rho};
+}
+
+const SettingsTable<DomainSettings>& domainTable()
+{
+    SettingInfo periodic{"periodic", SettingType::list, {"x", "y", "z"}, {}, dim::any, "", "none",
+                         "periodic axes, e.g. `(x)`; need min and max"};
+    static const SettingsTable<DomainSettings> table =
+        SettingsTable<DomainSettings>("domain", "constant/domain",
+                                      "The bounding box; with flow a particle leaving it on a non-periodic axis stops "
+                                      "the run (Output).")
+            .vector("min", &DomainSettings::min, dim::length, "m", "lower corner of the box")
+            .defaultText("the particles' box (no escape check)")
+            .vector("max", &DomainSettings::max, dim::length, "m", "upper corner of the box")
+            .defaultText("the particles' box (no escape check)")
+            .custom(periodic, [](const Dictionary& d, DomainSettings& s) {
+                for (const std::string& axis : d.getWordList("periodic")) {
+                    if (axis == "x") s.periodic[0] = true;
+                    else if (axis == "y") s.periodic[1] = true;
+                    else if (axis == "z") s.periodic[2] = true;
+                    else throw d.error("periodic", "unknown axis '" + axis + "' (expected x, y or z)");
+                }
+            });
+    return table;
 }
 
 DomainSettings readDomain(const std::filesystem::path& caseDir)
@@ -124,19 +222,10 @@ DomainSettings readDomain(const std::filesystem::path& caseDir)
     DomainSettings d;
     if (!std::filesystem::exists(caseDir / "constant/domain")) return d;
     const Dictionary dict = readCaseDictionary(caseDir, "constant/domain");
-    dict.checkKeywords({"min", "max", "periodic"});
     d.where = dict.where();
-    if (dict.found("min")) d.min = dict.getVector("min", dim::length);
-    if (dict.found("max")) d.max = dict.getVector("max", dim::length);
-    if (dict.found("periodic")) {
-        for (const std::string& axis : dict.getWordList("periodic")) {
-            if (axis == "x") d.periodic[0] = true;
-            else if (axis == "y") d.periodic[1] = true;
-            else if (axis == "z") d.periodic[2] = true;
-            else throw dict.error("periodic", "unknown axis '" + axis + "' (expected x, y or z)");
-        }
-        if (!d.min || !d.max) throw dict.error("periodic", "periodic axes need the domain's min and max");
-    }
+    domainTable().read(dict, d);
+    if (dict.found("periodic") && (!d.min || !d.max))
+        throw dict.error("periodic", "periodic axes need the domain's min and max");
     if (d.min && d.max)
         for (int i = 0; i < 3; ++i)
             if ((*d.max)[i] < (*d.min)[i]) throw dict.error("max", "max lies below min on an axis");

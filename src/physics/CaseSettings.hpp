@@ -1,14 +1,16 @@
 #pragma once
 // The case-wide settings every application shares: constant/physicsProperties (which models
 // are on), system/sphSchemes (kernel, h/dx, eta, free-surface gate, time-step factors),
-// constant/transportProperties (densities) and constant/domain. Each reader checks keywords
-// first, then reads with located errors (CASES.md).
+// constant/transportProperties (densities and viscosities, read here only) and constant/domain.
+// Each dictionary has one SettingsTable (io/SettingsTable.hpp): it checks the keywords, reads
+// with located errors and range checks, and is the source of CASES.md's settings tables.
 #include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "io/Dictionary.hpp"
+#include "io/SettingsTable.hpp"
 #include "kernels/Kernel.hpp"
 
 namespace spherule {
@@ -53,17 +55,43 @@ struct PhaseDensities {
     double solid = 0, liquid = 0;
 };
 
+// Pair viscosity mu_ab of SPEC.md section 2 (pairViscosity in FlowSettings.hpp).
+enum class ViscosityMean { harmonic, arithmetic };
+
+struct PhaseTransport {
+    double rho = 0;             // kg/m^3, required
+    std::optional<double> mu;   // Pa s, required with flow on
+};
+
+// constant/transportProperties, read in this one place.
+struct TransportProperties {
+    PhaseTransport solid, liquid;
+    ViscosityMean viscosityMean = ViscosityMean::harmonic;
+    Dictionary dict;  // the file as read, for located errors about combinations (FlowSettings)
+};
+
 struct DomainSettings {
     std::optional<std::array<double, 3>> min, max;
     std::array<bool, 3> periodic{false, false, false};
     SourceLocation where;
 };
 
+// The tables (CASES.md "Settings"; spheruleSettings prints them).
+const SettingsTable<PhysicsProperties>& physicsPropertiesTable();
+const SettingsTable<SphSchemes>& sphSchemesTable();
+const SettingsTable<SphSchemes>& freeSurfaceSchemesTable();  // sphSchemes freeSurface { }
+const SettingsTable<TimeStepFactors>& timeStepTable();       // sphSchemes timeStep { }
+const SettingsTable<TransportProperties>& transportPropertiesTable();
+const SettingsTable<PhaseTransport>& phaseTransportTable();  // transportProperties solid { }, liquid { }
+const SettingsTable<DomainSettings>& domainTable();
+
 // Reads `caseDir/relative` with errors naming `relative` (as the user sees it in the case).
 Dictionary readCaseDictionary(const std::filesystem::path& caseDir, const std::string& relative);
 
 PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir);
 SphSchemes readSphSchemes(const std::filesystem::path& caseDir);
+// constant/transportProperties; `flowOn` makes each phase's mu required.
+TransportProperties readTransportProperties(const std::filesystem::path& caseDir, bool flowOn);
 // Density per phase (always needed: particle mass m = rho dx^d).
 PhaseDensities readDensities(const std::filesystem::path& caseDir);
 DomainSettings readDomain(const std::filesystem::path& caseDir);

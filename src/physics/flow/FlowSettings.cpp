@@ -8,105 +8,148 @@
 
 namespace spherule {
 
-std::string viscositySchemeName(ViscosityScheme s)
+const Choices<ViscosityScheme>& viscositySchemeChoices()
 {
-    return s == ViscosityScheme::implicitEuler ? "implicit" : "explicit";
+    static const Choices<ViscosityScheme> c{{"implicit", ViscosityScheme::implicitEuler},
+                                            {"explicit", ViscosityScheme::explicitEuler}};
+    return c;
 }
-std::string viscousOperatorName(ViscousOperator o)
+const Choices<ViscousOperator>& viscousOperatorChoices()
 {
-    return o == ViscousOperator::laplacian ? "laplacian" : "momentumConserving";
+    static const Choices<ViscousOperator> c{{"laplacian", ViscousOperator::laplacian},
+                                            {"momentumConserving", ViscousOperator::momentumConserving}};
+    return c;
 }
-std::string solidMotionName(SolidMotion m)
+const Choices<SolidMotion>& solidMotionChoices()
 {
-    switch (m) {
-    case SolidMotion::rigid: return "rigid";
-    case SolidMotion::fixed: return "fixed";
-    case SolidMotion::viscous: return "viscous";
-    }
-    return "?";
+    static const Choices<SolidMotion> c{
+        {"rigid", SolidMotion::rigid}, {"fixed", SolidMotion::fixed}, {"viscous", SolidMotion::viscous}};
+    return c;
 }
-std::string viscosityMeanName(ViscosityMean m) { return m == ViscosityMean::harmonic ? "harmonic" : "arithmetic"; }
-std::string advectionName(Advection a) { return a == Advection::implicit ? "implicit" : "trapezoidal"; }
+const Choices<ViscosityMean>& viscosityMeanChoices()
+{
+    static const Choices<ViscosityMean> c{{"harmonic", ViscosityMean::harmonic}, {"arithmetic", ViscosityMean::arithmetic}};
+    return c;
+}
+const Choices<Advection>& advectionChoices()
+{
+    static const Choices<Advection> c{{"implicit", Advection::implicit}, {"trapezoidal", Advection::trapezoidal}};
+    return c;
+}
+
+std::string viscositySchemeName(ViscosityScheme s) { return choiceName(viscositySchemeChoices(), s); }
+std::string viscousOperatorName(ViscousOperator o) { return choiceName(viscousOperatorChoices(), o); }
+std::string solidMotionName(SolidMotion m) { return choiceName(solidMotionChoices(), m); }
+std::string viscosityMeanName(ViscosityMean m) { return choiceName(viscosityMeanChoices(), m); }
+std::string advectionName(Advection a) { return choiceName(advectionChoices(), a); }
+
+const SettingsTable<FlowSettings>& flowOptionsTable()
+{
+    using F = FlowSettings;
+    static const SettingsTable<F> table =
+        SettingsTable<F>("flow", "constant/physicsProperties",
+                         "`flow { }` (SPEC.md 5, 7); `flow on;` takes every default.")
+            .choice("viscosity", &F::viscosity, viscositySchemeChoices(),
+                    "viscous step: implicit Helmholtz solve (paper eq. 17) or explicit (eq. 8)")
+            .choice("viscousOperator", &F::viscousOperator, viscousOperatorChoices(),
+                    "the viscous term: the paper's Laplacian or the pairwise momentum-conserving form")
+            .choice("solidMotion", &F::solidMotion, solidMotionChoices(),
+                    "solid particles: rigid bodies, fixed, or a liquid of solid.mu (viscous needs solid.mu above "
+                    "liquid.mu and warns below 1e3 times; SPEC.md 7)")
+            .switchSetting("shifting", &F::shifting, "particle shifting after advection")
+            .choice("advection", &F::advection, advectionChoices(),
+                    "position update: r += dt u^{n+1} or dt (u^n + u^{n+1})/2 (SPEC.md 5)")
+            .choice("projection", &F::projection,
+                    Choices<ProjectionScheme>{{"approximate", ProjectionScheme::approximate},
+                                              {"exact", ProjectionScheme::exact}},
+                    "PPE: the paper's Laplacian (eq. 10) or div(grad) exactly (G^T M G); with surface tension use exact")
+            .switchSetting("gradientCorrection", &F::gradientCorrection,
+                           "kernel-gradient-corrected divergence and gradient in the PPE; with surface tension use on")
+            .scalar("densityInvariance", &F::densityInvariance, dim::any, "-",
+                    range::closed(0, 1, "(the fraction of the density error removed per step)"),
+                    "PPE source relaxation towards the lattice number density, per step (0: off)")
+            .scalar("artificialStress", &F::artificialStress, dim::any, "-",
+                    range::closed(0, 1, "(Monaghan 2000 uses 0.2)"),
+                    "repulsive pair stress where p < 0, as a fraction of |p| (0: off; Monaghan 2000)")
+            .switchSetting("incrementalPressure", &F::incrementalPressure,
+                           "u* carries -dt grad p^n / rho and the projection solves for the increment; excludes "
+                           "densityInvariance > 0")
+            .defaultText("on with surfaceTension unless densityInvariance > 0, off without")
+            .choice("pressureCorrection", &F::rotationalPressure, Choices<bool>{{"standard", false}, {"rotational", true}},
+                    "with incrementalPressure: rotational p += dp - mu div u** (Guermond, Minev & Shen 2006) or "
+                    "standard (its error grows with mu dt, SPEC.md 8)")
+            .shownIf([](const F& s) { return s.incrementalPressure; });
+    return table;
+}
+
+std::string describeFlowOptions(const FlowSettings& settings)
+{
+    return resolvedLine("flow", flowOptionsTable().optionLine(settings));
+}
 
 namespace {
 
 void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
-    o.checkKeywords(
-        {"viscosity", "viscousOperator", "solidMotion", "shifting", "advection", "gradientCorrection", "projection",
-         "densityInvariance", "artificialStress", "incrementalPressure", "pressureCorrection"});
-    s.viscosity = o.getChoiceOr("viscosity", {"implicit", "explicit"}, "implicit") == "implicit"
-                      ? ViscosityScheme::implicitEuler
-                      : ViscosityScheme::explicitEuler;
-    s.viscousOperator =
-        o.getChoiceOr("viscousOperator", {"laplacian", "momentumConserving"}, "momentumConserving") == "laplacian"
-            ? ViscousOperator::laplacian
-            : ViscousOperator::momentumConserving;
-    const std::string motion = o.getChoiceOr("solidMotion", {"rigid", "fixed", "viscous"}, "rigid");
-    s.solidMotion = motion == "fixed" ? SolidMotion::fixed : motion == "viscous" ? SolidMotion::viscous : SolidMotion::rigid;
-    s.advection = o.getChoiceOr("advection", {"implicit", "trapezoidal"}, "implicit") == "implicit"
-                      ? Advection::implicit
-                      : Advection::trapezoidal;
-    s.shifting = o.getSwitchOr("shifting", false);
-    s.gradientCorrection = o.getSwitchOr("gradientCorrection", false);
-    s.densityInvariance = o.getScalarOr("densityInvariance", 0.0);
-    if (!(s.densityInvariance >= 0 && s.densityInvariance <= 1))
-        throw o.error("densityInvariance", "must lie in [0, 1] (the fraction of the density error removed per step)");
-    s.artificialStress = o.getScalarOr("artificialStress", 0.0);
-    if (!(s.artificialStress >= 0 && s.artificialStress <= 1))
-        throw o.error("artificialStress", "must lie in [0, 1] (Monaghan 2000 uses 0.2)");
+    flowOptionsTable().read(o, s);
     // The density-invariance source is a per-step position correction: carried in p^n into the
     // next step it would be applied again and again, an integrating spring that freezes the
     // particles (S4: the drop no longer spreads, 139 / 138 / 136 degrees for 120 / 90 / 60).
     if (o.found("incrementalPressure")) {
-        s.incrementalPressure = o.getSwitch("incrementalPressure");
         if (s.incrementalPressure && s.densityInvariance > 0)
             throw o.error("incrementalPressure", "cannot be combined with densityInvariance > 0 (the increment would "
                                                  "carry its position correction from step to step): set one of them off");
     } else if (s.densityInvariance > 0) {
         s.incrementalPressure = false;
     }
-    if (o.found("pressureCorrection")) {
-        s.rotationalPressure = o.getChoiceOr("pressureCorrection", {"standard", "rotational"}, "rotational") == "rotational";
-        if (s.rotationalPressure && !s.incrementalPressure)
-            throw o.error("pressureCorrection", "rotational is a form of the incremental pressure correction: set "
-                                                "incrementalPressure on, or remove the entry");
-    }
-    s.projection = o.getChoiceOr("projection", {"approximate", "exact"}, "approximate") == "exact"
-                       ? ProjectionScheme::exact
-                       : ProjectionScheme::approximate;
+    if (o.found("pressureCorrection") && s.rotationalPressure && !s.incrementalPressure)
+        throw o.error("pressureCorrection", "rotational is a form of the incremental pressure correction: set "
+                                            "incrementalPressure on, or remove the entry");
 }
 
 void readViscosities(const std::filesystem::path& caseDir, FlowSettings& s)
 {
-    // readDensities has checked the keywords and the densities.
-    const Dictionary dict = readCaseDictionary(caseDir, "constant/transportProperties");
-    for (auto [phase, value] :
-         {std::pair<const char*, double*>{"solid", &s.muSolid}, {"liquid", &s.muLiquid}}) {
-        const Dictionary& sub = dict.subDict(phase);
-        if (!sub.found("mu")) throw sub.error("mu", "missing required entry (dynamic viscosity, Pa s) with flow on");
-        *value = sub.getScalar("mu", dim::dynamicViscosity);
-        if (!(*value >= 0)) throw sub.error("mu", "viscosity must not be negative");
-    }
+    const TransportProperties t = readTransportProperties(caseDir, true);
+    s.muSolid = *t.solid.mu;
+    s.muLiquid = *t.liquid.mu;
     // SPEC.md section 7: a viscous solid is a liquid that is more viscous than the liquid
     // (>= 1e3 times is recommended: FlowModule warns below that).
     if (s.solidMotion == SolidMotion::viscous && !(s.muSolid > s.muLiquid)) {
         std::ostringstream o;
         o << "solidMotion viscous needs solid.mu above liquid.mu (" << s.muSolid << " <= " << s.muLiquid
           << " Pa s; at least 1e3 times liquid.mu is recommended)";
-        throw dict.subDict("solid").error("mu", o.str());
+        throw t.dict.subDict("solid").error("mu", o.str());
     }
-    s.viscosityMean = dict.getChoiceOr("viscosityMean", {"harmonic", "arithmetic"}, "harmonic") == "harmonic"
-                          ? ViscosityMean::harmonic
-                          : ViscosityMean::arithmetic;
+    s.viscosityMean = t.viscosityMean;
 }
+
+}  // namespace
+
+const SettingsTable<FlowSettings>& gravityTable()
+{
+    static const SettingsTable<FlowSettings> table =
+        SettingsTable<FlowSettings>("g", "constant/g", "Gravity, read only when gravity is on.")
+            .vector("value", &FlowSettings::g, dim::acceleration, "m/s^2", "the gravitational acceleration");
+    return table;
+}
+
+const SettingsTable<PressureReference>& pressureReferenceTable()
+{
+    static const SettingsTable<PressureReference> table =
+        SettingsTable<PressureReference>("sphSolution.pRef", "system/sphSolution",
+                                         "`pRef { }`: the gauge of a domain without free surface.")
+            .vector("point", &PressureReference::point, dim::length, "m", "the particle nearest this point holds value")
+            .required()
+            .scalar("value", &PressureReference::value, dim::pressure, "Pa", std::nullopt, "the reference pressure");
+    return table;
+}
+
+namespace {
 
 void readGravity(const std::filesystem::path& caseDir, FlowSettings& s)
 {
     if (!std::filesystem::exists(caseDir / "constant/g")) return;  // CASES.md: default (0 0 0)
-    const Dictionary dict = readCaseDictionary(caseDir, "constant/g");
-    dict.checkKeywords({"value", "dimensions"});
-    if (dict.found("value")) s.g = dict.getVector("value", dim::acceleration);
+    gravityTable().read(readCaseDictionary(caseDir, "constant/g"), s, {"dimensions"});
 }
 
 void readSolution(const std::filesystem::path& caseDir, FlowSettings& s)
@@ -122,11 +165,8 @@ void readSolution(const std::filesystem::path& caseDir, FlowSettings& s)
     }
     if (dict.found("pRef")) {
         if (!dict.isDict("pRef")) throw dict.error("pRef", "expected a sub-dictionary { point (x y z); value v; }");
-        const Dictionary& ref = dict.subDict("pRef");
-        ref.checkKeywords({"point", "value"});
         PressureReference r;
-        r.point = ref.getVector("point", dim::length);
-        r.value = ref.getScalarOr("value", 0.0, dim::pressure);
+        pressureReferenceTable().read(dict.subDict("pRef"), r);
         s.pRef = r;
     }
 }

@@ -1,8 +1,8 @@
 #pragma once
 // The settings of incompressible flow (CASES.md): the `flow` options of
-// constant/physicsProperties, the viscosities of constant/transportProperties, gravity
-// (constant/g), the `p` and `U` solvers and the pressure reference of system/sphSolution.
-// Every input error is thrown here, located at its entry.
+// constant/physicsProperties (flowOptionsTable), the viscosities of constant/transportProperties
+// (read by readTransportProperties), gravity (constant/g), the `p` and `U` solvers and the
+// pressure reference of system/sphSolution. Every input error is thrown here, located at its entry.
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -16,11 +16,17 @@ namespace spherule {
 enum class ViscosityScheme { implicitEuler, explicitEuler };
 enum class ViscousOperator { laplacian, momentumConserving };
 enum class SolidMotion { rigid, fixed, viscous };
-enum class ViscosityMean { harmonic, arithmetic };
 // Position update (SPEC.md section 5, step 5): r += dt u^{n+1} (implicit) or dt (u^n + u^{n+1})/2.
 enum class Advection { implicit, trapezoidal };
 // PPE (SPEC.md section 5): the paper's Laplacian (approximate) or div(grad) exactly.
 enum class ProjectionScheme { approximate, exact };
+
+// The names a case writes, one list per option (flowOptionsTable and the name functions use them).
+const Choices<ViscosityScheme>& viscositySchemeChoices();
+const Choices<ViscousOperator>& viscousOperatorChoices();
+const Choices<SolidMotion>& solidMotionChoices();
+const Choices<ViscosityMean>& viscosityMeanChoices();
+const Choices<Advection>& advectionChoices();
 
 std::string viscositySchemeName(ViscosityScheme s);
 std::string viscousOperatorName(ViscousOperator o);
@@ -70,6 +76,15 @@ struct FlowSettings {
     double referenceDeltaT = 0;
     SourceLocation physicsWhere;  // constant/physicsProperties, for errors about combinations
 };
+
+// `flow { ... }` of constant/physicsProperties, read into FlowSettings.
+const SettingsTable<FlowSettings>& flowOptionsTable();
+const SettingsTable<PressureReference>& pressureReferenceTable();  // sphSolution pRef { }
+const SettingsTable<FlowSettings>& gravityTable();                 // constant/g
+
+// The log's option line of flow (the "Resolved settings" block), from flowOptionsTable:
+// "  flow                 { viscosity implicit; ...; incrementalPressure off; }\n".
+std::string describeFlowOptions(const FlowSettings& settings);
 
 FlowSettings readFlowSettings(const std::filesystem::path& caseDir, const PhysicsProperties& physics);
 

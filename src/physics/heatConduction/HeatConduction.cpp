@@ -424,8 +424,7 @@ void HeatConduction<Dim>::describe(Log& log) const
 {
     const ThermalProperties& p = properties_;
     std::ostringstream o;
-    o << "  heatTransfer         { scheme " << heatSchemeName(options_.scheme) << "; freeSurface "
-      << heatFreeSurfaceName(options_.freeSurface) << "; }\n";
+    o << resolvedLine("heatTransfer", heatTransferOptionsTable().optionLine(options_));
     o << "    solid              k " << formatNumber(p.solid.k) << " W/(m K); C " << formatNumber(p.solid.C) << " J/(kg K)\n";
     o << "    liquid             k " << formatNumber(p.liquid.k) << " W/(m K); C " << formatNumber(p.liquid.C) << " J/(kg K)\n";
     o << "    pair conductivity  harmonic mean 4 k_a k_b/(k_a + k_b) (= k_a + k_b where k is uniform)\n";

@@ -1,83 +1,101 @@
 #include "physics/heatConduction/ThermalProperties.hpp"
 
-#include "core/Format.hpp"
-
 namespace spherule {
 
 namespace {
 
-double readPositive(const Dictionary& dict, const std::string& key, const Dimensions& dims)
+const Choices<HeatScheme>& heatSchemeChoices()
 {
-    if (!dict.found(key)) throw dict.error(key, "missing required entry");
-    const double v = dict.getScalar(key, dims);
-    if (!(v > 0)) throw dict.error(key, "must be positive, got " + formatNumber(v));
-    return v;
+    static const Choices<HeatScheme> c{{"explicit", HeatScheme::explicitEuler}, {"implicit", HeatScheme::implicitEuler}};
+    return c;
+}
+
+const Choices<HeatFreeSurface>& heatFreeSurfaceChoices()
+{
+    static const Choices<HeatFreeSurface> c{{"dirichlet", HeatFreeSurface::dirichlet}, {"robin", HeatFreeSurface::robin}};
+    return c;
 }
 
 }  // namespace
 
-std::string heatSchemeName(HeatScheme scheme)
-{
-    return scheme == HeatScheme::explicitEuler ? "explicit" : "implicit";
-}
+std::string heatSchemeName(HeatScheme scheme) { return choiceName(heatSchemeChoices(), scheme); }
 
-std::string heatFreeSurfaceName(HeatFreeSurface surface)
+std::string heatFreeSurfaceName(HeatFreeSurface surface) { return choiceName(heatFreeSurfaceChoices(), surface); }
+
+const SettingsTable<HeatTransferOptions>& heatTransferOptionsTable()
 {
-    return surface == HeatFreeSurface::dirichlet ? "dirichlet" : "robin";
+    using O = HeatTransferOptions;
+    static const SettingsTable<O> table =
+        SettingsTable<O>("heatTransfer", "constant/physicsProperties", "`heatTransfer { }`; `heatTransfer on;` takes every default.")
+            .choice("scheme", &O::scheme, heatSchemeChoices(),
+                    "explicit (paper eq. 13, dt limited by the Gershgorin bound) or implicit (the same operator solved)")
+            .choice("freeSurface", &O::freeSurface, heatFreeSurfaceChoices(),
+                    "free-surface condition: T0 through the kernel deficiency (paper eq. 13) or the Robin flux of "
+                    "hConv and emissivity (SPEC.md 4)");
+    return table;
 }
 
 HeatTransferOptions readHeatTransferOptions(const ModelSwitch& heatTransfer)
 {
     HeatTransferOptions o;
-    if (!heatTransfer.options) return o;
-    const Dictionary& d = *heatTransfer.options;
-    d.checkKeywords({"scheme", "freeSurface"});
-    o.scheme = d.getChoiceOr("scheme", {"explicit", "implicit"}, "explicit") == "implicit"
-                   ? HeatScheme::implicitEuler
-                   : HeatScheme::explicitEuler;
-    o.freeSurface = d.getChoiceOr("freeSurface", {"dirichlet", "robin"}, "dirichlet") == "robin"
-                        ? HeatFreeSurface::robin
-                        : HeatFreeSurface::dirichlet;
+    if (heatTransfer.options) heatTransferOptionsTable().read(*heatTransfer.options, o);
     return o;
+}
+
+const SettingsTable<PhaseThermal>& phaseThermalTable()
+{
+    static const SettingsTable<PhaseThermal> table =
+        SettingsTable<PhaseThermal>("thermophysicalProperties.phase", "constant/thermophysicalProperties",
+                                    "`solid { }` and `liquid { }`: the properties of each phase.")
+            .scalar("k", &PhaseThermal::k, dim::conductivity, "W/(m K)", range::positive(), "thermal conductivity")
+            .required()
+            .scalar("C", &PhaseThermal::C, dim::specificHeat, "J/(kg K)", range::positive(), "specific heat capacity")
+            .required();
+    return table;
+}
+
+const SettingsTable<ThermalProperties>& thermalPropertiesTable()
+{
+    using P = ThermalProperties;
+    const std::string missingPhase = "missing required sub-dictionary { k; C; } (heatTransfer is on)";
+    static const SettingsTable<P> table =
+        SettingsTable<P>("thermophysicalProperties", "constant/thermophysicalProperties",
+                         "Read when heatTransfer is on.")
+            .subDictionary("solid", &P::solid, phaseThermalTable(), "the solid phase")
+            .required(missingPhase)
+            .subDictionary("liquid", &P::liquid, phaseThermalTable(), "the liquid phase")
+            .required(missingPhase)
+            .scalar("T0", &P::T0, dim::temperature, "K", std::nullopt, "ambient temperature")
+            .required("missing required entry: the ambient temperature (heatTransfer is on)")
+            .scalar("k0", &P::k0, dim::conductivity, "W/(m K)", range::positive(),
+                    "ambient conductivity of the Dirichlet surface term (paper eq. 13)")
+            .defaultText("the particle's k")
+            .scalar("hConv", &P::hConv, dim::heatTransferCoeff, "W/(m^2 K)", range::nonNegative(),
+                    "convective heat-transfer coefficient of the Robin surface")
+            .defaultText("0; required with freeSurface robin")
+            .scalar("emissivity", &P::emissivity, dim::none, "-", range::closed(0, 1),
+                    "surface emissivity of the Robin surface (radiation linearised about T^n; needs T0 > 0)")
+            .scalar("Tm", &P::Tm, dim::temperature, "K", std::nullopt, "melting temperature")
+            .defaultText("required with phase change")
+            .scalar("L", &P::L, dim::specificEnergy, "J/kg", range::nonNegative(), "latent heat")
+            .defaultText("required with phase change")
+            .scalar("dT", &P::dT, dim::temperature, "K", range::positive(),
+                    "half-width of the melting band [Tm - dT, Tm + dT]")
+            .defaultText("required with phase change");
+    return table;
 }
 
 ThermalProperties readThermalProperties(const std::filesystem::path& caseDir, HeatFreeSurface freeSurface)
 {
     const Dictionary dict = readCaseDictionary(caseDir, "constant/thermophysicalProperties");
-    dict.checkKeywords({"solid", "liquid", "T0", "k0", "hConv", "emissivity", "Tm", "L", "dT"});
     ThermalProperties p;
     p.where = dict.where();
-    for (auto [name, phase] : {std::pair<const char*, PhaseThermal*>{"solid", &p.solid}, {"liquid", &p.liquid}}) {
-        if (!dict.found(name) || !dict.isDict(name))
-            throw dict.error(name, "missing required sub-dictionary { k; C; } (heatTransfer is on)");
-        const Dictionary& sub = dict.subDict(name);
-        sub.checkKeywords({"k", "C"});
-        phase->k = readPositive(sub, "k", dim::conductivity);
-        phase->C = readPositive(sub, "C", dim::specificHeat);
-    }
-    if (!dict.found("T0")) throw dict.error("T0", "missing required entry: the ambient temperature (heatTransfer is on)");
-    p.T0 = dict.getScalar("T0", dim::temperature);
-    if (dict.found("k0")) p.k0 = readPositive(dict, "k0", dim::conductivity);
-
-    if (freeSurface == HeatFreeSurface::robin) {
-        if (!dict.found("hConv"))
-            throw dict.error("hConv", "missing required entry: the convective heat-transfer coefficient "
-                                      "(freeSurface robin)");
-    }
-    p.hConv = dict.getScalarOr("hConv", 0.0, dim::heatTransferCoeff);
-    if (!(p.hConv >= 0)) throw dict.error("hConv", "must not be negative, got " + formatNumber(p.hConv));
-    p.emissivity = dict.getScalarOr("emissivity", 0.0, dim::none);
-    if (!(p.emissivity >= 0 && p.emissivity <= 1))
-        throw dict.error("emissivity", "must lie in [0, 1], got " + formatNumber(p.emissivity));
+    thermalPropertiesTable().read(dict, p);
+    if (freeSurface == HeatFreeSurface::robin && !dict.found("hConv"))
+        throw dict.error("hConv", "missing required entry: the convective heat-transfer coefficient "
+                                  "(freeSurface robin)");
     if (freeSurface == HeatFreeSurface::robin && p.emissivity > 0 && !(p.T0 > 0))
         throw dict.error("T0", "radiation needs an absolute temperature (K): T0 must be positive");
-
-    if (dict.found("Tm")) p.Tm = dict.getScalar("Tm", dim::temperature);
-    if (dict.found("L")) {
-        p.L = dict.getScalar("L", dim::specificEnergy);
-        if (!(*p.L >= 0)) throw dict.error("L", "must not be negative, got " + formatNumber(*p.L));
-    }
-    if (dict.found("dT")) p.dT = readPositive(dict, "dT", dim::temperature);
     return p;
 }
 

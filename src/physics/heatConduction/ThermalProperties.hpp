@@ -24,6 +24,7 @@ struct HeatTransferOptions {
 };
 
 HeatTransferOptions readHeatTransferOptions(const ModelSwitch& heatTransfer);
+const SettingsTable<HeatTransferOptions>& heatTransferOptionsTable();
 
 struct PhaseThermal {
     double k = 0;  // conductivity W/(m K)
@@ -42,6 +43,9 @@ struct ThermalProperties {
 
     const PhaseThermal& phase(long long phaseIndex) const { return phaseIndex == 1 ? liquid : solid; }
 };
+
+const SettingsTable<ThermalProperties>& thermalPropertiesTable();
+const SettingsTable<PhaseThermal>& phaseThermalTable();  // solid { }, liquid { }
 
 // Reads caseDir/constant/thermophysicalProperties. `freeSurface` decides which ambient
 // entries are required (hConv with robin).

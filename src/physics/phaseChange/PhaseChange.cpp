@@ -11,24 +11,37 @@
 
 namespace spherule {
 
+const SettingsTable<PhaseChangeOptions>& phaseChangeOptionsTable()
+{
+    using O = PhaseChangeOptions;
+    const auto enthalpy = [](const O& o) { return o.model == PhaseChangeModel::enthalpy; };
+    static const SettingsTable<O> table =
+        SettingsTable<O>("phaseChange", "constant/physicsProperties",
+                         "`phaseChange { }`; `phaseChange on;` takes every default.")
+            .choice("model", &O::model,
+                    Choices<PhaseChangeModel>{{"effectiveCapacity", PhaseChangeModel::effectiveCapacity},
+                                              {"enthalpy", PhaseChangeModel::enthalpy}},
+                    "latent heat as an effective capacity over the band (paper eq. 15) or an enthalpy update (SPEC.md 4)")
+            .choice("latentSpreading", &O::latentSpreading,
+                    Choices<LatentSpreading>{{"none", LatentSpreading::none}, {"kernel", LatentSpreading::kernel}},
+                    "effectiveCapacity only: the particle's own temperature, or spread by W (paper eq. 14-15)")
+            .shownIf([=](const O& o) { return !enthalpy(o); })
+            .scalar("tolerance", &O::tolerance, dim::any, "-", range::positive(),
+                    "Picard iteration of implicit enthalpy: max |H^{k+1} - H^k| relative to L + 2 C_m dT")
+            .shownIf(enthalpy)
+            .integer("maxIter", &O::maxIter, range::atLeast(1), "Picard iteration of implicit enthalpy: most iterations")
+            .shownIf(enthalpy);
+    return table;
+}
+
 PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange)
 {
     PhaseChangeOptions o;
     if (!phaseChange.options) return o;
     const Dictionary& d = *phaseChange.options;
-    d.checkKeywords({"model", "latentSpreading", "tolerance", "maxIter"});
-    o.model = d.getChoiceOr("model", {"effectiveCapacity", "enthalpy"}, "effectiveCapacity") == "enthalpy"
-                  ? PhaseChangeModel::enthalpy
-                  : PhaseChangeModel::effectiveCapacity;
-    o.latentSpreading = d.getChoiceOr("latentSpreading", {"none", "kernel"}, "none") == "kernel"
-                            ? LatentSpreading::kernel
-                            : LatentSpreading::none;
+    phaseChangeOptionsTable().read(d, o);
     if (o.model == PhaseChangeModel::enthalpy && d.found("latentSpreading"))
         throw d.error("latentSpreading", "applies to model effectiveCapacity only");
-    o.tolerance = d.getScalarOr("tolerance", o.tolerance);
-    if (!(o.tolerance > 0)) throw d.error("tolerance", "must be positive");
-    o.maxIter = d.getIntOr("maxIter", o.maxIter);
-    if (o.maxIter < 1) throw d.error("maxIter", "must be at least 1");
     return o;
 }
 
@@ -316,11 +329,7 @@ void PhaseChange<Dim>::describe(Log& log) const
 {
     std::ostringstream o;
     const bool enthalpy = options_.model == PhaseChangeModel::enthalpy;
-    o << "  phaseChange          { model " << (enthalpy ? "enthalpy" : "effectiveCapacity");
-    if (!enthalpy)
-        o << "; latentSpreading " << (options_.latentSpreading == LatentSpreading::kernel ? "kernel" : "none");
-    if (enthalpy) o << "; tolerance " << formatNumber(options_.tolerance) << "; maxIter " << options_.maxIter;
-    o << "; }\n";
+    o << resolvedLine("phaseChange", phaseChangeOptionsTable().optionLine(options_));
     o << "    melting band       [" << formatNumber(curve_.Tm - curve_.dT) << ", " << formatNumber(curve_.Tm + curve_.dT) << "] K (Tm "
       << formatNumber(curve_.Tm) << ", dT " << formatNumber(curve_.dT) << "), L " << formatNumber(curve_.L) << " J/kg, C_m " << formatNumber(curve_.Cm())
       << " J/(kg K)\n";

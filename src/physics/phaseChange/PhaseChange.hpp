@@ -28,6 +28,7 @@ struct PhaseChangeOptions {
 };
 
 PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange);
+const SettingsTable<PhaseChangeOptions>& phaseChangeOptionsTable();
 
 template <int Dim>
 class PhaseChange : public PhysicsModule<Dim> {

@@ -4,7 +4,6 @@
 #include <numbers>
 #include <string>
 
-#include "core/Format.hpp"
 #include "physics/CaseSettings.hpp"
 
 namespace spherule {
@@ -36,9 +35,19 @@ PairProfileConstants pairProfileConstants(PairProfile profile, int dimension)
     return {sigma, -pi / 2 * profileMoment(profile, 2) / sigma};
 }
 
+namespace {
+const Choices<PairProfile>& pairProfileChoices()
+{
+    static const Choices<PairProfile> c{{"taperedCosine", PairProfile::taperedCosine}, {"cosine", PairProfile::cosine}};
+    return c;
+}
+}  // namespace
+
 const char* pairProfileName(PairProfile profile)
 {
-    return profile == PairProfile::cosine ? "cosine" : "taperedCosine";
+    for (const auto& [word, value] : pairProfileChoices())
+        if (value == profile) return word.c_str();
+    return "?";
 }
 
 double SurfaceProperties::liquidSolidRatio() const
@@ -48,54 +57,49 @@ double SurfaceProperties::liquidSolidRatio() const
     return 0.5 * (std::cos(theta) + 1.0);  // cos(theta) = 2 s_ls/s_ll - 1 (SPEC.md section 8)
 }
 
+const SettingsTable<SurfaceProperties>& surfacePropertiesTable()
+{
+    using P = SurfaceProperties;
+    static const SettingsTable<P> table =
+        SettingsTable<P>("surfaceProperties", "constant/surfaceProperties",
+                         "Read when surfaceTension is on: the pairwise cohesion of SPEC.md 8.")
+            .scalar("sigma", &P::sigma, dim::surfaceTension, "N/m", range::positive(),
+                    "surface tension, calibrated to the pair strength s")
+            .defaultText("required (or s)")
+            .scalar("s", &P::s, dim::any, "N in 3D, N/m in 2D", range::positive(),
+                    "expert: the raw liquid-liquid pair strength, instead of sigma")
+            .scalar("contactAngle", &P::contactAngle, dim::angle, "degrees",
+                    SettingRange{0.0, 180.0, true, true, "must lie strictly between 0 and 180 degrees", {}},
+                    "contact angle on the solid, cos(theta) = 2 s_ls/s_ll - 1")
+            .defaultText("90 (sRatio 0.5)")
+            .scalar("sRatio", &P::sRatio, dim::none, "-", range::nonNegative(), "s_ls/s_ll, instead of contactAngle")
+            .scalar("sSolidRatio", &P::sSolidRatio, dim::none, "-", range::nonNegative(), "s_ss/s_ll")
+            .scalar("cutoff", &P::cutoff, dim::length, "m", range::positive(),
+                    "pair cutoff H; beyond the kernel support the module keeps its own pair list (skin dx/2); H = 8 dx "
+                    "keeps the lattice's shear stiffness below the capillary force")
+            .defaultText("the kernel support radius")
+            .scalar("cutoffByDx", &P::cutoffByDx, dim::none, "-", range::positive(), "H/dx, instead of cutoff")
+            .choice("profile", &P::profile, pairProfileChoices(),
+                    "radial profile f(r/H): cos(3 pi x/2) (1 - x^2)^2, smooth at the cutoff, or the paper's cos (eq. 7)");
+    return table;
+}
+
 SurfaceProperties readSurfaceProperties(const std::filesystem::path& caseDir, double dx)
 {
     const Dictionary dict = readCaseDictionary(caseDir, "constant/surfaceProperties");
-    dict.checkKeywords({"sigma", "s", "contactAngle", "sRatio", "sSolidRatio", "cutoff", "cutoffByDx", "profile"});
     SurfaceProperties p;
     p.where = dict.where();
+    surfacePropertiesTable().read(dict, p);
     p.profileGiven = dict.found("profile");
-    p.profile = dict.getChoiceOr("profile", {"taperedCosine", "cosine"}, "taperedCosine") == "cosine"
-                    ? PairProfile::cosine
-                    : PairProfile::taperedCosine;
-
-    if (dict.found("sigma") && dict.found("s"))
-        throw dict.error("s", "give either sigma (N/m, calibrated) or the raw pair strength s, not both");
-    if (dict.found("sigma")) {
-        p.sigma = dict.getScalar("sigma", dim::surfaceTension);
-        if (!(*p.sigma > 0)) throw dict.error("sigma", "must be positive, got " + formatNumber(*p.sigma));
-    } else if (dict.found("s")) {
-        p.s = dict.getScalar("s", dim::any);
-        if (!(*p.s > 0)) throw dict.error("s", "must be positive, got " + formatNumber(*p.s));
-    } else {
+    if (p.sigma && p.s) throw dict.error("s", "give either sigma (N/m, calibrated) or the raw pair strength s, not both");
+    if (!p.sigma && !p.s)
         throw dict.error("sigma", "missing required entry: the surface tension (N/m) or the raw pair strength s "
                                   "(surfaceTension is on)");
-    }
-
-    if (dict.found("contactAngle") && dict.found("sRatio"))
+    if (p.contactAngle && p.sRatio)
         throw dict.error("sRatio", "give either contactAngle (degrees) or sRatio (s_ls/s_ll), not both");
-    if (dict.found("contactAngle")) {
-        p.contactAngle = dict.getScalar("contactAngle", dim::angle);
-        if (!(*p.contactAngle > 0 && *p.contactAngle < 180))
-            throw dict.error("contactAngle",
-                             "must lie strictly between 0 and 180 degrees, got " + formatNumber(*p.contactAngle));
-    }
-    if (dict.found("sRatio")) {
-        p.sRatio = dict.getScalar("sRatio", dim::none);
-        if (!(*p.sRatio >= 0)) throw dict.error("sRatio", "must not be negative, got " + formatNumber(*p.sRatio));
-    }
-    p.sSolidRatio = dict.getScalarOr("sSolidRatio", p.sSolidRatio, dim::none);
-    if (!(p.sSolidRatio >= 0))
-        throw dict.error("sSolidRatio", "must not be negative, got " + formatNumber(p.sSolidRatio));
-    if (dict.found("cutoff")) {
-        p.cutoff = dict.getScalar("cutoff", dim::length);
-        if (!(*p.cutoff > 0)) throw dict.error("cutoff", "must be positive, got " + formatNumber(*p.cutoff));
-    }
-    if (dict.found("cutoffByDx")) {
+    if (p.cutoffByDx) {
         if (p.cutoff) throw dict.error("cutoffByDx", "give either cutoff (m) or cutoffByDx (H/dx), not both");
-        const double byDx = dict.getScalar("cutoffByDx", dim::none);
-        if (!(byDx > 0)) throw dict.error("cutoffByDx", "must be positive, got " + formatNumber(byDx));
-        p.cutoff = byDx * dx;
+        p.cutoff = *p.cutoffByDx * dx;
     }
     return p;
 }

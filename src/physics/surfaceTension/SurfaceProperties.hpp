@@ -50,12 +50,17 @@ struct SurfaceProperties {
     std::optional<double> sRatio;        // s_ls / s_ll
     double sSolidRatio = 1.0;            // s_ss / s_ll
     std::optional<double> cutoff;        // H (m), given or cutoffByDx dx; default the kernel support radius
+    std::optional<double> cutoffByDx;    // H/dx as given
     SourceLocation where;                // of the file
 
     // s_ls / s_ll: from sRatio, else from the contact angle, cos(theta) = 2 s_ls/s_ll - 1
     // (SPEC.md section 8; 90 degrees by default).
     double liquidSolidRatio() const;
 };
+
+template <class T>
+class SettingsTable;
+const SettingsTable<SurfaceProperties>& surfacePropertiesTable();
 
 // Reads caseDir/constant/surfaceProperties (surfaceTension is on); dx, the initial spacing,
 // turns cutoffByDx into the cutoff H.

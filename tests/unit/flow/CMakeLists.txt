@@ -1,3 +1,5 @@
 # unit tests: flow operators
 spherule_unit_test(test_viscousOperator ViscousOperatorTest.cpp)
 target_link_libraries(test_viscousOperator PRIVATE spherule_physics)
+spherule_unit_test(test_flowSettings FlowSettingsTest.cpp)
+target_link_libraries(test_flowSettings PRIVATE spherule_physics)
