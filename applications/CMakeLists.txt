@@ -1,3 +1,4 @@
 add_subdirectory(solvers/spherule)
 add_subdirectory(utilities/spheruleParticles)
 add_subdirectory(utilities/spheruleDict)
+add_subdirectory(utilities/spheruleSettings)

@@ -1,0 +1,2 @@
+add_executable(spheruleSettings spheruleSettings.cpp)
+target_link_libraries(spheruleSettings PRIVATE spherule_physics spherule_functionObjects)
