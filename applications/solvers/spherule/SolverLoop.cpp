@@ -96,9 +96,7 @@ void SolverLoop<Dim>::printSettings() const
     o << "  particles move     = " << (moving_ ? "yes (neighbours rebuilt every step)" : "no (neighbours built once)")
       << '\n';
     const TimeStepFactors& f = s.schemes.timeStep;
-    o << "  timeStep             { cfl " << f.cfl << "; force " << f.force << "; capillary " << f.capillary
-      << "; viscous " << f.viscous << "; heat " << f.heat << "; latentBand " << f.latentBand << "; maxGrowth "
-      << f.maxGrowth << "; }\n";
+    o << resolvedLine("timeStep", timeStepTable().optionLine(f));
     log_.stream() << o.str();
     log_.stream() << describe(time_->controls());
     for (const auto& m : modules_) m->describe(log_);

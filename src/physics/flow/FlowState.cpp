@@ -105,15 +105,7 @@ void FlowState<Dim>::describe(Log& log) const
 {
     const FlowSettings& s = settings_;
     std::ostringstream o;
-    o << "  flow                 { viscosity " << viscositySchemeName(s.viscosity) << "; viscousOperator "
-      << viscousOperatorName(s.viscousOperator) << "; solidMotion " << solidMotionName(s.solidMotion)
-      << "; shifting " << (s.shifting ? "on" : "off") << "; advection " << advectionName(s.advection)
-      << "; projection " << (s.projection == ProjectionScheme::exact ? "exact" : "approximate")
-      << "; gradientCorrection " << (s.gradientCorrection ? "on" : "off") << "; densityInvariance "
-      << formatNumber(s.densityInvariance) << "; artificialStress " << formatNumber(s.artificialStress)
-      << "; incrementalPressure " << (s.incrementalPressure ? "on" : "off");
-    if (s.incrementalPressure) o << "; pressureCorrection " << (s.rotationalPressure ? "rotational" : "standard");
-    o << "; }\n";
+    o << describeFlowOptions(s);
     o << "    initial limits   = cfl " << formatNumber(guard_->cflDeltaT()) << " s, force "
       << formatNumber(guard_->forceDeltaT()) << " s\n";
     log.stream() << o.str();

@@ -33,6 +33,7 @@ struct PhaseChangeOptions {
 };
 
 PhaseChangeOptions readPhaseChangeOptions(const ModelSwitch& phaseChange);
+const SettingsTable<PhaseChangeOptions>& phaseChangeOptionsTable();
 
 // The latent-heat strategy of the case's heat conduction: SensibleHeat with phase change
 // off, else the model `phaseChange` names. Throws the phase-change input errors.
