@@ -69,11 +69,20 @@ PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir)
     PhysicsProperties p;
     p.where = dict.where();
     physicsPropertiesTable().read(dict, p);
-    if (p.phaseChange.on && !p.heatTransfer.on)
-        throw dict.error("phaseChange", "phase change needs heatTransfer on");
-    if (p.surfaceTension.on && !p.flow.on)
-        throw dict.error("surfaceTension", "surface tension needs flow on");
+    for (const ModelDependency& d : modelDependencies())
+        if ((p.*d.model).on && !(p.*d.needs).on) throw dict.error(d.modelKey, d.message);
     return p;
+}
+
+const std::vector<ModelDependency>& modelDependencies()
+{
+    using P = PhysicsProperties;
+    static const std::vector<ModelDependency> table{
+        {"phaseChange", &P::phaseChange, &P::heatTransfer, "phase change needs heatTransfer on"},
+        {"surfaceTension", &P::surfaceTension, &P::flow, "surface tension needs flow on"},
+        {"gravity", &P::gravity, &P::flow, "gravity needs flow on"},
+    };
+    return table;
 }
 
 const SettingsTable<SphSchemes>& freeSurfaceSchemesTable()
@@ -109,7 +118,10 @@ const SettingsTable<TimeStepFactors>& timeStepTable()
                         f.capillaryViscous = {c[0], c[1]};
                     },
                     [](const F& f) {
-                        return "(" + formatNumber(f.capillaryViscous[0]) + " " + formatNumber(f.capillaryViscous[1]) + ")";
+                        // Appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "(" + std::string.
+                        std::string text(1, '(');
+                        text.append(formatNumber(f.capillaryViscous[0])).append(1, ' ');
+                        return text.append(formatNumber(f.capillaryViscous[1])).append(1, ')');
                     })
             .notLogged()
             .scalar("viscous", &F::viscous, dim::none, "-", range::positive(),

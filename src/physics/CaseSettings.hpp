@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/Dictionary.hpp"
 #include "io/SettingsTable.hpp"
@@ -87,6 +88,16 @@ const SettingsTable<DomainSettings>& domainTable();
 
 // Reads `caseDir/relative` with errors naming `relative` (as the user sees it in the case).
 Dictionary readCaseDictionary(const std::filesystem::path& caseDir, const std::string& relative);
+
+// Which model needs which other one on: the one table of module dependencies, checked by
+// readPhysicsProperties at the model's entry (a module may then take its dependency as given).
+struct ModelDependency {
+    const char* modelKey;
+    ModelSwitch PhysicsProperties::*model;
+    ModelSwitch PhysicsProperties::*needs;
+    const char* message;
+};
+const std::vector<ModelDependency>& modelDependencies();
 
 PhysicsProperties readPhysicsProperties(const std::filesystem::path& caseDir);
 SphSchemes readSphSchemes(const std::filesystem::path& caseDir);

@@ -22,8 +22,6 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
     : properties_(readSurfaceProperties(sim.caseDir, sim.dx))
 {
     if (sim.physics.surfaceTension.options) sim.physics.surfaceTension.options->checkKeywords({});
-    if (!sim.physics.flow.on)
-        throw Error(sim.physics.where, "surfaceTension", "surface tension needs flow on");
     const FlowSettings flow = readFlowSettings(sim.caseDir, sim.physics);
     const PhaseDensities rho = readDensities(sim.caseDir);
     fixedSolids_ = flow.solidMotion == SolidMotion::fixed;
