@@ -4,13 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "particles/FieldNames.hpp"
+
 namespace spherule {
 
 namespace {
 template <int Dim>
 VectorField velocityOf(const Dictionary& dict, const ParticleSet<Dim>& particles)
 {
-    const auto U = particles.findVector("U");
+    const auto U = particles.findVector(fieldName::velocity);
     if (!U) throw dict.error("type", "kineticEnergy needs the velocity field U (flow on)");
     return *U;
 }
@@ -20,7 +22,7 @@ template <int Dim>
 KineticEnergy<Dim>::KineticEnergy(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                                   const ParticleSet<Dim>& particles)
     : FunctionObject<Dim>(std::move(name), dict),
-      mass_(*particles.findScalar("m")),
+      mass_(*particles.findScalar(fieldName::mass)),
       velocity_(velocityOf(dict, particles)),
       out_(file, {"kineticEnergy", "maxSpeed"})
 {

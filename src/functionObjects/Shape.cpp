@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "particles/FieldNames.hpp"
+
 namespace spherule {
 
 template <int Dim>
@@ -117,7 +119,7 @@ std::optional<IntField> phaseOf(const Dictionary& dict, ShapeSettings::Selection
 {
     if (select == ShapeSettings::Selection::all) return std::nullopt;
     const std::string selection = choiceName(selectionChoices(), select);
-    const auto phase = particles.findInt("phase");
+    const auto phase = particles.findInt(fieldName::phase);
     if (!phase || !geometry.phaseActive)
         throw dict.error("select", "select " + selection +
                                        " needs the phase field (phase change or flow on); use select all");
@@ -154,8 +156,8 @@ template <int Dim>
 Shape<Dim>::Shape(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                   const ParticleSet<Dim>& particles, const SphGeometry<Dim>& geometry)
     : FunctionObject<Dim>(std::move(name), dict, shapeTable().keys()),
-      mass_(*particles.findScalar("m")),
-      density_(*particles.findScalar("rho")),
+      mass_(*particles.findScalar(fieldName::mass)),
+      density_(*particles.findScalar(fieldName::density)),
       measure_(geometry),
       out_(file, columns())
 {

@@ -2,17 +2,19 @@
 
 #include <Eigen/Geometry>
 
+#include "particles/FieldNames.hpp"
+
 namespace spherule {
 
 template <int Dim>
 std::vector<std::string> VolumeIntegrate<Dim>::columns(const ParticleSet<Dim>& p)
 {
     std::vector<std::string> c{"mass", "volume"};
-    if (p.findScalar("T") && p.findScalar("C")) c.push_back("thermalEnergy");
-    if (p.findScalar("surfaceHeat")) c.push_back("surfaceHeat");
-    if (p.findScalar("latentEnergy")) c.push_back("latentEnergy");
-    if (p.findScalar("liquidFraction")) c.push_back("liquidFraction");
-    if (p.findVector("U")) {
+    if (p.findScalar(fieldName::temperature) && p.findScalar(fieldName::capacity)) c.push_back("thermalEnergy");
+    if (p.findScalar(fieldName::surfaceHeat)) c.push_back("surfaceHeat");
+    if (p.findScalar(fieldName::latentEnergy)) c.push_back("latentEnergy");
+    if (p.findScalar(fieldName::liquidFraction)) c.push_back("liquidFraction");
+    if (p.findVector(fieldName::velocity)) {
         for (const char* axis : {"momentum_x", "momentum_y", "momentum_z"}) c.push_back(axis);
         if (Dim == 2) c.resize(c.size() - 1);
         if (Dim == 2) c.push_back("angularMomentum_z");
@@ -25,15 +27,15 @@ template <int Dim>
 VolumeIntegrate<Dim>::VolumeIntegrate(std::string name, const Dictionary& dict, const std::filesystem::path& file,
                                       const ParticleSet<Dim>& particles)
     : FunctionObject<Dim>(std::move(name), dict),
-      mass_(*particles.findScalar("m")),
-      density_(*particles.findScalar("rho")),
-      temperature_(particles.findScalar("T")),
-      capacity_(particles.findScalar("C")),
-      latentEnergy_(particles.findScalar("latentEnergy")),
-      liquidFraction_(particles.findScalar("liquidFraction")),
-      surfaceHeat_(particles.findScalar("surfaceHeat")),
-      sensibleEnergy_(particles.findScalar("sensibleEnergy")),
-      velocity_(particles.findVector("U")),
+      mass_(*particles.findScalar(fieldName::mass)),
+      density_(*particles.findScalar(fieldName::density)),
+      temperature_(particles.findScalar(fieldName::temperature)),
+      capacity_(particles.findScalar(fieldName::capacity)),
+      latentEnergy_(particles.findScalar(fieldName::latentEnergy)),
+      liquidFraction_(particles.findScalar(fieldName::liquidFraction)),
+      surfaceHeat_(particles.findScalar(fieldName::surfaceHeat)),
+      sensibleEnergy_(particles.findScalar(fieldName::sensibleEnergy)),
+      velocity_(particles.findVector(fieldName::velocity)),
       out_(file, columns(particles))
 {
     row_.resize(out_.columns().size());

@@ -6,6 +6,7 @@
 
 #include "FieldExpression.hpp"
 #include "geometry/Region.hpp"
+#include "particles/FieldNames.hpp"
 
 namespace spherule {
 
@@ -169,9 +170,9 @@ void setParticles(Simulation<Dim>& sim, std::vector<InitialRegion<Dim>>& regions
     auto& density = P[sim.fields.density];
     auto& hField = P[sim.fields.smoothingLength];
     auto& phase = P[sim.fields.phase];
-    std::optional<ScalarField> T = sim.physics.heatTransfer.on ? P.findScalar("T") : std::nullopt;
-    std::optional<VectorField> U = sim.physics.flow.on ? P.findVector("U") : std::nullopt;
-    std::optional<ScalarField> p = sim.physics.flow.on ? P.findScalar("p") : std::nullopt;
+    std::optional<ScalarField> T = sim.physics.heatTransfer.on ? P.findScalar(fieldName::temperature) : std::nullopt;
+    std::optional<VectorField> U = sim.physics.flow.on ? P.findVector(fieldName::velocity) : std::nullopt;
+    std::optional<ScalarField> p = sim.physics.flow.on ? P.findScalar(fieldName::pressure) : std::nullopt;
     for (std::size_t a = 0; a < n; ++a) {
         InitialRegion<Dim>& r = regions[owner[a]];
         P.ids()[a] = static_cast<Index>(a);

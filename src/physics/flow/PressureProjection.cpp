@@ -8,6 +8,7 @@
 #include "operators/Divergence.hpp"
 #include "operators/Gradient.hpp"
 #include "operators/Laplacian.hpp"
+#include "particles/FieldNames.hpp"
 
 namespace spherule {
 
@@ -85,8 +86,12 @@ void PressureProjection<Dim>::measureDivergence(const Simulation<Dim>& sim, cons
     surface_.resize(n);
     kernelGradient_.update(sim.neighbours, V);
     referenceShepard_ = nullptr;
-    if (settings_.densityInvariance > 0)
-        if (const auto field = sim.particles.findScalar("shepard0")) referenceShepard_ = &sim.particles[*field];
+    if (settings_.densityInvariance > 0) {
+        // The field (ProjectionStep's) is found once; its array is taken anew each step.
+        if (!shepardSearched_) shepardField_ = sim.particles.findScalar(fieldName::referenceShepard);
+        shepardSearched_ = true;
+        if (shepardField_) referenceShepard_ = &sim.particles[*shepardField_];
+    }
     const SphOperands<Dim> sph = operands(sim);
     double surfaceSum = 0, maxDivergence = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surfaceSum) reduction(max : maxDivergence)

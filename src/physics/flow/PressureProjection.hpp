@@ -22,6 +22,7 @@
 // and in the symmetric gradient (its negative adjoint), exact for linear fields on a
 // distorted lattice. The exact closed-domain path is not shifted (G of a constant is not 0).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "linearSolvers/LinearSolver.hpp"
@@ -103,6 +104,8 @@ private:
     KernelGradient<Dim> kernelGradient_;  // L_a = M_a^-1 (gradientCorrection on)
     ExactProjectionMatrix<Dim> exactMatrix_;  // G^T M G (projection exact)
     const std::vector<double>* referenceShepard_ = nullptr;  // set per project() with densityInvariance
+    std::optional<ScalarField> shepardField_;  // shepard0, looked up on the first project()
+    bool shepardSearched_ = false;
     SolveReport report_;
     bool closed_ = false;
     std::size_t lastPinned_ = 0;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/Format.hpp"
+#include "particles/FieldNames.hpp"
 #include "physics/flow/FlowSettings.hpp"
 
 namespace spherule {
@@ -67,7 +68,7 @@ SurfaceTension<Dim>::SurfaceTension(const Simulation<Dim>& sim)
 template <int Dim>
 void SurfaceTension<Dim>::initialise(Simulation<Dim>& sim)
 {
-    const auto U = sim.particles.findVector("U");
+    const auto U = sim.particles.findVector(fieldName::velocity);
     if (!U) throw Error(sim.physics.where, "surfaceTension", "surface tension needs flow on (no velocity field U)");
     velocity_ = *U;
     const auto& phase = sim.particles[sim.fields.phase];
