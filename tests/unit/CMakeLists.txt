@@ -1,4 +1,5 @@
-# GoogleTest unit tests, one executable per concern, each registered with CTest (label unit).
+# GoogleTest unit tests, one executable per concern, each registered with CTest (label unit);
+# the folders mirror src/.
 include(GoogleTest)
 # The sanitizer build's leak check: Open MPI (under hypre's BoomerAMG) never frees what it
 # allocates at MPI_Init; etc/sanitizer/lsan.supp suppresses its libraries, and the full
@@ -12,9 +13,7 @@ function(spherule_unit_test name)
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
     gtest_discover_tests(${name} PROPERTIES LABELS unit ${SPHERULE_UNIT_TEST_ENVIRONMENT} DISCOVERY_TIMEOUT 60)
 endfunction()
-add_subdirectory(dictionary)
-add_subdirectory(settings)
-add_subdirectory(vtk)
+add_subdirectory(io)
 add_subdirectory(time)
 add_subdirectory(geometry)
 add_subdirectory(kernels)
@@ -22,7 +21,5 @@ add_subdirectory(neighbours)
 add_subdirectory(linearSolvers)
 add_subdirectory(particles)
 add_subdirectory(functionObjects)
-add_subdirectory(flow)
-add_subdirectory(surfaceTension)
-add_subdirectory(heatConduction)
 add_subdirectory(operators)
+add_subdirectory(physics)
