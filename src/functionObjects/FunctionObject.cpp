@@ -24,9 +24,48 @@ bool ExecutionControl::due(double time, long long timeIndex, bool writeTime)
     return false;
 }
 
+namespace {
+
+// What a function object is made from: its name in `functions`, its dictionary, its .dat file.
+template <int Dim>
+struct FunctionObjectInput {
+    const std::string& name;
+    const Dictionary& dict;
+    const std::filesystem::path& file;
+    const ParticleSet<Dim>& particles;
+    const SphGeometry<Dim>& geometry;
+};
+
+template <int Dim>
+struct FunctionObjectType {
+    const char* type;
+    std::unique_ptr<FunctionObject<Dim>> (*create)(const FunctionObjectInput<Dim>&);
+};
+
+// The registration table: one line per function-object type (the `type` entry's choices).
+template <int Dim>
+const std::vector<FunctionObjectType<Dim>>& functionObjectRegistry()
+{
+    using In = FunctionObjectInput<Dim>;
+    using Made = std::unique_ptr<FunctionObject<Dim>>;
+    static const std::vector<FunctionObjectType<Dim>> registry{
+        {"fieldMinMax", [](const In& i) -> Made { return std::make_unique<FieldMinMax<Dim>>(i.name, i.dict, i.file, i.particles); }},
+        {"volumeIntegrate", [](const In& i) -> Made { return std::make_unique<VolumeIntegrate<Dim>>(i.name, i.dict, i.file, i.particles); }},
+        {"kineticEnergy", [](const In& i) -> Made { return std::make_unique<KineticEnergy<Dim>>(i.name, i.dict, i.file, i.particles); }},
+        {"shape", [](const In& i) -> Made { return std::make_unique<Shape<Dim>>(i.name, i.dict, i.file, i.particles, i.geometry); }},
+    };
+    return registry;
+}
+
+}  // namespace
+
 const std::vector<std::string>& functionObjectTypes()
 {
-    static const std::vector<std::string> types{"fieldMinMax", "volumeIntegrate", "kineticEnergy", "shape"};
+    static const std::vector<std::string> types = [] {
+        std::vector<std::string> names;
+        for (const auto& t : functionObjectRegistry<2>()) names.emplace_back(t.type);
+        return names;
+    }();
     return types;
 }
 
@@ -93,14 +132,8 @@ std::vector<std::unique_ptr<FunctionObject<Dim>>> createFunctionObjects(const Di
         const Dictionary& dict = functions.subDict(name);
         const std::string type = dict.getChoice("type", types);
         const auto file = outputDir / name / startTimeName / (name + ".dat");
-        if (type == "fieldMinMax")
-            objects.push_back(std::make_unique<FieldMinMax<Dim>>(name, dict, file, particles));
-        else if (type == "volumeIntegrate")
-            objects.push_back(std::make_unique<VolumeIntegrate<Dim>>(name, dict, file, particles));
-        else if (type == "kineticEnergy")
-            objects.push_back(std::make_unique<KineticEnergy<Dim>>(name, dict, file, particles));
-        else if (type == "shape")
-            objects.push_back(std::make_unique<Shape<Dim>>(name, dict, file, particles, geometry));
+        for (const auto& t : functionObjectRegistry<Dim>())
+            if (type == t.type) objects.push_back(t.create({name, dict, file, particles, geometry}));
     }
     return objects;
 }
