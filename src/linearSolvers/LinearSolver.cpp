@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/Error.hpp"
+#include "core/Format.hpp"
 #include "linearSolvers/LinearSolverDetail.hpp"
 
 namespace spherule {
@@ -128,6 +129,12 @@ std::string SolveReport::str() const
            (iterations == 1 ? " iteration" : " iterations") + ", residual " +
            detail::shortNumber(residual) + (converged ? "" : " (not converged)") + ", " +
            detail::shortNumber(computeSeconds + seconds) + " s";
+}
+
+std::string solveStatistics(long long solves, long long iterations, const std::string& method)
+{
+    const double each = solves > 0 ? static_cast<double>(iterations) / static_cast<double>(solves) : 0.0;
+    return std::to_string(solves) + " solves, " + formatNumber(each, 4) + " iterations each, " + method;
 }
 
 void checkLinearSolverSettings(const LinearSolverSettings& settings)

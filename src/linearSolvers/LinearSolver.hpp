@@ -58,6 +58,9 @@ struct SolveReport {
     std::string str() const;
 };
 
+// The timing summary's account of a system's solves: "828 solves, 9.698 iterations each, CG+...".
+std::string solveStatistics(long long solves, long long iterations, const std::string& method);
+
 class LinearSolver {
 public:
     // Throws spherule::Error for settings that checkLinearSolverSettings rejects.

@@ -102,12 +102,10 @@ template <int Dim>
 std::string ProjectionStep<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    const long long n = pressure_.solves();
     o << "  pressureProjection: p assembly " << formatNumber(pressure_.assemblySeconds(), 4) << " s, p preconditioner "
       << formatNumber(pressure_.computeSeconds(), 4) << " s, p solve " << formatNumber(pressure_.solveSeconds(), 4) << " s ("
-      << n << " solves, " << formatNumber(n > 0 ? static_cast<double>(pressure_.iterations()) / n : 0.0, 4)
-      << " iterations each, " << pressure_.method() << "), gradient " << formatNumber(pressure_.correctSeconds(), 4)
-      << " s\n";
+      << solveStatistics(pressure_.solves(), pressure_.iterations(), pressure_.method()) << "), gradient "
+      << formatNumber(pressure_.correctSeconds(), 4) << " s\n";
     return o.str();
 }
 

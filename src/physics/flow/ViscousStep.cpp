@@ -120,11 +120,9 @@ template <int Dim>
 std::string ViscousStep<Dim>::timingSummary() const
 {
     std::ostringstream o;
-    const long long n = viscous_.solves();
     o << "  viscosity: viscous terms " << formatNumber(propertySeconds_, 4) << " s, viscous assembly "
       << formatNumber(viscous_.assemblySeconds(), 4) << " s, U solve " << formatNumber(viscous_.solveSeconds(), 4) << " s ("
-      << n << " solves, " << formatNumber(n > 0 ? static_cast<double>(viscous_.iterations()) / n : 0.0, 4)
-      << " iterations each, " << viscous_.method() << ")\n";
+      << solveStatistics(viscous_.solves(), viscous_.iterations(), viscous_.method()) << ")\n";
     if (settings_.viscosity == ViscosityScheme::explicitEuler)
         o << "        explicit viscous step: largest dt S/2D " << formatNumber(viscous_.maxEnergyRatio(), 3)
           << " (a lower bound of dt / (2/lambda_max), the true stability limit)\n";

@@ -408,9 +408,7 @@ std::string HeatConduction<Dim>::timingSummary() const
     o << "  heat: weights/assembly " << formatNumber(assemblySeconds_, 4) << " s, update " << formatNumber(updateSeconds_, 4) << " s";
     if (options_.scheme == HeatScheme::implicitEuler)
         o << ", solve " << formatNumber(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << formatNumber(computeSeconds_, 4)
-          << " s; " << solves_ << " solves, "
-          << formatNumber(solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0, 4)
-          << " iterations each, " << solver_->method() << ")";
+          << " s; " << solveStatistics(solves_, iterations_, solver_->method()) << ")";
     o << '\n';
     return o.str();
 }
