@@ -12,7 +12,8 @@ add_library(spherule_io
     TimeDirectories.cpp
     FileWatcher.cpp
     Arguments.cpp
+    CaseLock.cpp
 )
 target_link_libraries(spherule_io
     PUBLIC spherule_core
-    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML ZLIB::ZLIB)
+    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML ZLIB::ZLIB)

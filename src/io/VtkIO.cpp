@@ -40,6 +40,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkZLibDataCompressor.h>
 
 #include "core/Error.hpp"
 
@@ -49,9 +50,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Error fileError(const fs::path& file, const std::string& message)
+Error fileError(const fs::path& file, const std::string& message, const std::string& entry = "")
 {
-    return Error(SourceLocation{file.string(), 0, 0}, "", message);
+    return Error(SourceLocation{file.string(), 0, 0}, entry, message);
 }
 
 // VTK reports problems through vtkErrorMacro/vtkWarningMacro, which print to its global
@@ -139,6 +140,19 @@ std::string temporaryName(const fs::path& path)
     name += '.';
     name += std::to_string(entropy() % 1000000u);
     return name;
+}
+
+// Whether `name` is one of temporaryName's: "." <file> ".tmp." <pid> "." <n>.
+bool isTemporaryName(const std::string& name)
+{
+    const std::size_t tmp = name.rfind(".tmp.");
+    if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos || tmp < 2) return false;
+    const std::string suffix = name.substr(tmp + 5);  // <pid>.<n>
+    const std::size_t dot = suffix.find('.');
+    auto digits = [](const std::string& text) {
+        return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    };
+    return dot != std::string::npos && digits(suffix.substr(0, dot)) && digits(suffix.substr(dot + 1));
 }
 
 void checkTable(const PointTable& table, const fs::path& file)
@@ -428,6 +442,66 @@ void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long lon
     check(root);
 }
 
+// VTK 9.1 reads NumberOfPoints tuples of each array and ignores what follows, so a file whose
+// NumberOfPoints was edited would run with part of its particles: every point array must hold
+// exactly NumberOfPoints x NumberOfComponents values, not one more or fewer. VTK's own parser
+// reads the word just past that count and the last one within it, whatever the encoding.
+void checkArrayLengths(const fs::path& file)
+{
+    std::ifstream stream(file, std::ios::binary);
+    vtkNew<VtkMessages> messages;
+    vtkNew<vtkXMLDataParser> parser;
+    messages->observe(parser);
+    parser->SetStream(&stream);
+    if (!parser->Parse() || messages->any()) throw fileError(file, "cannot read VTK file: " + messages->first());
+    vtkXMLDataElement* root = parser->GetRootElement();
+    if (const char* compressor = root->GetAttribute("compressor")) {
+        if (std::strcmp(compressor, "vtkZLibDataCompressor") != 0) return;  // VTK's reader judges others
+        vtkNew<vtkZLibDataCompressor> zlib;
+        messages->observe(zlib);
+        parser->SetCompressor(zlib);
+    }
+    vtkXMLDataElement* grid = root->FindNestedElementWithName("UnstructuredGrid");
+    for (int p = 0; p < grid->GetNumberOfNestedElements(); ++p) {
+        vtkXMLDataElement* piece = grid->GetNestedElement(p);
+        if (std::strcmp(piece->GetName(), "Piece") != 0) continue;
+        const auto points = static_cast<vtkTypeUInt64>(parseInteger(piece->GetAttribute("NumberOfPoints")).value_or(0));
+        for (const char* section : {"Points", "PointData"}) {
+            vtkXMLDataElement* arrays = piece->FindNestedElementWithName(section);
+            for (int a = 0; arrays && a < arrays->GetNumberOfNestedElements(); ++a) {
+                vtkXMLDataElement* array = arrays->GetNestedElement(a);
+                int wordType = 0;
+                const char* format = array->GetAttribute("format");
+                if (std::strcmp(array->GetName(), "DataArray") != 0 || !array->GetWordTypeAttribute("type", wordType) ||
+                    !format || wordType == VTK_STRING || wordType == VTK_BIT)
+                    continue;
+                const auto components =
+                    static_cast<vtkTypeUInt64>(parseInteger(array->GetAttribute("NumberOfComponents")).value_or(1));
+                const vtkTypeUInt64 expected = points * components;
+                std::array<unsigned char, 8> word{};
+                auto wordsAt = [&](vtkTypeUInt64 index) -> std::size_t {
+                    if (std::strcmp(format, "appended") == 0)
+                        return parser->ReadAppendedData(parseInteger(array->GetAttribute("offset")).value_or(0),
+                                                        word.data(), index, 1, wordType);
+                    return parser->ReadInlineData(array, std::strcmp(format, "ascii") == 0, word.data(), index, 1,
+                                                  wordType);
+                };
+                const bool more = wordsAt(expected) > 0;
+                if (!more && (expected == 0 || wordsAt(expected - 1) > 0)) continue;
+                const char* name = array->GetAttribute("Name");
+                const std::string what = std::string(section) == "Points"
+                                             ? std::string("the points hold")
+                                             : std::string("point array '") + (name ? name : "") + "' holds";
+                throw fileError(file,
+                                what + (more ? " more" : " fewer") + " values than NumberOfPoints " +
+                                    std::to_string(points) + " x " + std::to_string(components) +
+                                    " (NumberOfPoints edited, or the file cut short?)",
+                                "NumberOfPoints");
+            }
+        }
+    }
+}
+
 void checkHeader(const fs::path& file)
 {
     vtkNew<VtkMessages> messages;
@@ -463,6 +537,7 @@ void checkHeader(const fs::path& file)
             if (parseInteger(points->GetNestedElement(i)->GetAttribute("NumberOfComponents")).value_or(1) != 3)
                 throw fileError(file, "corrupt header: points do not have 3 components");
     checkAppendedBlocks(root, file, bytes);
+    checkArrayLengths(file);
 }
 
 }  // namespace
@@ -490,6 +565,23 @@ void writeAtomically(const fs::path& path, const std::function<void(const fs::pa
         fs::remove(tmp, ignored);
         throw fileError(path, "cannot write file: " + ec.message());
     }
+}
+
+std::vector<fs::path> removeStaleTemporaries(const fs::path& dir)
+{
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+        if (it.depth() >= 2) it.disable_recursion_pending();
+        std::error_code entry;
+        if (it->is_regular_file(entry) && isTemporaryName(it->path().filename().string())) found.push_back(it->path());
+    }
+    std::vector<fs::path> removed;
+    for (const fs::path& file : found)
+        if (std::error_code entry; fs::remove(file, entry)) removed.push_back(file.lexically_relative(dir));
+    std::sort(removed.begin(), removed.end());
+    return removed;
 }
 
 void writeVtu(const PointTable& table, const fs::path& file, bool binary)

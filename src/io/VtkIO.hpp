@@ -16,6 +16,12 @@ namespace spherule {
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& writer);
 
+// The temporary files writeAtomically leaves behind when its process is killed mid-write
+// (.<name>.tmp.<pid>.<n>), in `dir` and two levels below it (time directories,
+// postProcessing/<name>/): removes them and returns their paths relative to `dir`. Only
+// for a directory no live process writes into (the case lock held).
+std::vector<std::filesystem::path> removeStaleTemporaries(const std::filesystem::path& dir);
+
 // `binary` false writes ASCII (writeFormat ascii). Round trip readVtu(writeVtu(t)) is bit-exact.
 // Binary: appended raw, zlib (level 1), UInt64 headers; points and real arrays Float64,
 // integer arrays Int64, field data Float64; one VTK_VERTEX cell per point.

@@ -10,6 +10,7 @@ function(spherule_python_test name script label)
 endfunction()
 
 spherule_python_test(badInput badInput/test_bad_input.py badInput)
+spherule_python_test(badInputParticleFiles badInput/test_particle_files.py badInput)
 spherule_python_test(restartBasic restart/test_restart.py validation basic/blockAndDisc 0.5 1)
 spherule_python_test(runControl runControl/test_run_control.py validation)
 spherule_python_test(vtuReader io/test_vtu_reader.py validation)

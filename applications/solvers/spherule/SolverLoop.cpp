@@ -39,13 +39,14 @@ SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsP
                                    0, 0},
                     "", "file not found: run spheruleParticles first to write the initial particles");
     const std::string startName = start->path.filename().string();
-    const double dx = readSpacing(caseDir, startName);
+    const ParticleFile startFile = readParticleFile(caseDir, startName, Dim, domain);
 
-    sim_ = std::make_unique<Simulation<Dim>>(caseDir, physics, schemes, dx, log);
+    sim_ = std::make_unique<Simulation<Dim>>(caseDir, physics, schemes, startFile.spacing, log);
     sim_->registerStandardFields();
     modules_ = createModules(*sim_);
     for (auto& m : modules_) m->registerFields(*sim_);
-    const TimeState state = readState(*sim_, startName);
+    loadParticles(*sim_, startFile);
+    const TimeState& state = startFile.state;
     if (state.timeIndex > 0) time_->restore(state.time, state.timeIndex, state.deltaT, state.deltaT0);
     sim_->domain = makeDomainBox<Dim>(domain, sim_->particles.positions(), sim_->kernel.support());
     for (auto& m : modules_) moving_ = moving_ || m->movesParticles();
@@ -271,6 +272,18 @@ void SolverLoop<Dim>::printSummary(double wall) const
 template <int Dim>
 int SolverLoop<Dim>::run()
 {
+    // Every input is checked, nothing written yet: the temporary files of a run killed
+    // mid-write go now (the case lock is held, so no live writer owns them).
+    const auto stale = removeStaleTemporaries(caseDir_);
+    if (!stale.empty()) {
+        std::string line = "Removed " + std::to_string(stale.size()) + " stale temporary file" +
+                           (stale.size() == 1 ? "" : "s") + " of an interrupted run:";
+        for (const auto& file : stale) {
+            line += ' ';
+            line += file.string();
+        }
+        log_.info(line);
+    }
     printSettings();
     installStopSignalHandlers();
     const auto controlDictPath = caseDir_ / "system/controlDict";

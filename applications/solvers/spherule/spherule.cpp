@@ -3,6 +3,7 @@
 
 #include "SolverLoop.hpp"
 #include "io/Arguments.hpp"
+#include "io/CaseLock.hpp"
 
 using namespace spherule;
 
@@ -16,6 +17,8 @@ int main(int argc, char** argv)
         printBanner(args.application(), caseDir);
         Log log(std::cout);
         const PhysicsProperties physics = readPhysicsProperties(caseDir);
+        // Held until main returns or the error unwinds it (a SIGINT/SIGTERM stop returns).
+        const CaseLock lock(caseDir, args.application(), [&](const std::string& line) { log.info(line); });
         if (physics.dimension == 2) {
             SolverLoop<2> loop(caseDir, physics, log);
             return loop.run();

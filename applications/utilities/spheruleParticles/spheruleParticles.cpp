@@ -3,6 +3,7 @@
 
 #include "ParticleGenerator.hpp"
 #include "io/Arguments.hpp"
+#include "io/CaseLock.hpp"
 #include "physics/Modules.hpp"
 #include "physics/StateIO.hpp"
 
@@ -52,6 +53,8 @@ int main(int argc, char** argv)
         const auto caseDir = args.caseDir();
         printBanner(args.application(), caseDir);
         const PhysicsProperties physics = readPhysicsProperties(caseDir);
+        // It replaces 0/ and the .pvd: not while a solver runs on the case.
+        const CaseLock lock(caseDir, args.application(), [](const std::string& line) { std::cout << line << '\n'; });
         if (physics.dimension == 2)
             run<2>(caseDir, physics);
         else
