@@ -37,7 +37,9 @@ void writeVtu(const PointTable& table, const std::filesystem::path& file, bool b
 // max is an error); string point arrays are an error. Field data: each numeric array of
 // exactly one value becomes a fieldData entry; other field arrays are skipped.
 // A missing, truncated or corrupt file throws one spherule::Error naming it; VTK prints
-// nothing (its messages are collected into the error).
+// nothing (its messages are collected into the error). So does a point array (or the
+// points) holding more or fewer values than NumberOfPoints x components (entry
+// NumberOfPoints): VTK alone would read the first NumberOfPoints and drop the rest.
 PointTable readVtu(const std::filesystem::path& file);
 
 // The ParaView collection at the case root: <case>.pvd listing (time, relative file).

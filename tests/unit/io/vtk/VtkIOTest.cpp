@@ -459,6 +459,29 @@ TEST(Vtu, CorruptHeadersThrow)
     expectCleanReadError(dir / "blockSize.vtu");
 }
 
+// VTK 9.1 reads NumberOfPoints tuples and ignores the rest: an edited count (binary or
+// ASCII, smaller or larger) is an error naming NumberOfPoints, not a run with fewer particles.
+TEST(Vtu, EditedNumberOfPointsThrows)
+{
+    ScratchDir dir;
+    for (const bool binary : {true, false}) {
+        writeVtu(sampleTable(300), dir / "full.vtu", binary);
+        const std::string good = readText(dir / "full.vtu");
+        for (const char* count : {"290", "310", "0"}) {
+            std::string text = good;
+            const std::string from = "NumberOfPoints=\"300\"";
+            text.replace(text.find(from), from.size(), std::string("NumberOfPoints=\"") + count + "\"");
+            std::ofstream(dir / "edited.vtu", std::ios::binary) << text;
+            expectCleanReadError(dir / "edited.vtu");
+            try {
+                readVtu(dir / "edited.vtu");
+            } catch (const Error& e) {
+                EXPECT_EQ(e.entry(), "NumberOfPoints") << (binary ? "binary " : "ascii ") << count << ": " << e.what();
+            }
+        }
+    }
+}
+
 TEST(Vtu, RandomByteFlipsNeverCrashOrPrint)
 {
     ScratchDir dir;
