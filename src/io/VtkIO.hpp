@@ -16,6 +16,12 @@ namespace spherule {
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& writer);
 
+// The temporary files writeAtomically leaves behind when its process is killed mid-write
+// (.<name>.tmp.<pid>.<n>), in `dir` and two levels below it (time directories,
+// postProcessing/<name>/): removes them and returns their paths relative to `dir`. Only
+// for a directory no live process writes into (the case lock held).
+std::vector<std::filesystem::path> removeStaleTemporaries(const std::filesystem::path& dir);
+
 // `binary` false writes ASCII (writeFormat ascii). Round trip readVtu(writeVtu(t)) is bit-exact.
 // Binary: appended raw, zlib (level 1), UInt64 headers; points and real arrays Float64,
 // integer arrays Int64, field data Float64; one VTK_VERTEX cell per point.
@@ -31,7 +37,9 @@ void writeVtu(const PointTable& table, const std::filesystem::path& file, bool b
 // max is an error); string point arrays are an error. Field data: each numeric array of
 // exactly one value becomes a fieldData entry; other field arrays are skipped.
 // A missing, truncated or corrupt file throws one spherule::Error naming it; VTK prints
-// nothing (its messages are collected into the error).
+// nothing (its messages are collected into the error). So does a point array (or the
+// points) holding more or fewer values than NumberOfPoints x components (entry
+// NumberOfPoints): VTK alone would read the first NumberOfPoints and drop the rest.
 PointTable readVtu(const std::filesystem::path& file);
 
 // The ParaView collection at the case root: <case>.pvd listing (time, relative file).
