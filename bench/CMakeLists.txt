@@ -1,3 +1,4 @@
 # Benchmarks: never fail the build.
 add_subdirectory(neighbours)
 add_subdirectory(linearSolvers)
+add_subdirectory(vtuEncoding)

@@ -1,6 +1,7 @@
 """Reads a Spherule particles.vtu with meshio, safely.
 
-Spherule writes VTK XML with raw appended, zlib-compressed data. meshio 5.0 (Debian 12)
+Spherule 0.1 wrote VTK XML with raw appended, zlib-compressed data (later versions write
+base64, which meshio reads as it is: ARCHITECTURE.md "Output encoding"). meshio 5.0 (Debian 12)
 converts such a file to base64 before parsing it, renaming each DataArray's offset as it
 goes; when a renamed offset equals the original offset of an array not yet converted, the
 later lookup finds the wrong array and the file reads as corrupt (or, worse, with one field

@@ -355,13 +355,46 @@ void checkDataArrays(vtkXMLDataElement* element, const fs::path& file)
     }
 }
 
+// The bytes of base64 `text`, up to its first padding or character outside the alphabet;
+// nullopt if that leaves a lone character (no whole byte).
+std::optional<std::string> decodeBase64(std::string_view text)
+{
+    auto value = [](char c) -> int {
+        if (c >= 'A' && c <= 'Z') return c - 'A';
+        if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+        if (c >= '0' && c <= '9') return c - '0' + 52;
+        if (c == '+') return 62;
+        if (c == '/') return 63;
+        return -1;
+    };
+    std::string bytes;
+    for (std::size_t at = 0; at + 4 <= text.size(); at += 4) {
+        int group[4];
+        int valid = 0;
+        while (valid < 4 && (group[valid] = value(text[at + static_cast<std::size_t>(valid)])) >= 0) ++valid;
+        if (valid == 0) return bytes;
+        if (valid == 1) return std::nullopt;
+        const unsigned bits = (static_cast<unsigned>(group[0]) << 18) | (static_cast<unsigned>(group[1]) << 12) |
+                              (valid > 2 ? static_cast<unsigned>(group[2]) << 6 : 0u) |
+                              (valid > 3 ? static_cast<unsigned>(group[3]) : 0u);
+        bytes += static_cast<char>(bits >> 16);
+        if (valid > 2) bytes += static_cast<char>((bits >> 8) & 0xff);
+        if (valid > 3) bytes += static_cast<char>(bits & 0xff);
+        if (valid < 4) break;
+    }
+    return bytes;
+}
+
 // VTK 9.1 also trusts the block headers of appended data (a zero block size crashes it
-// with a division by zero): each raw appended array's header must fit the file.
+// with a division by zero): each appended array's header must fit the file. Raw and base64
+// appended data alike: VTK encodes a compressed array's header as its own base64 run.
 void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long long bytes)
 {
     vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
     const char* encoding = appended ? appended->GetAttribute("encoding") : nullptr;
-    if (!encoding || std::strcmp(encoding, "raw") != 0) return;  // base64 is decoded with checks
+    if (!encoding) return;
+    const bool base64 = std::strcmp(encoding, "base64") == 0;
+    if (!base64 && std::strcmp(encoding, "raw") != 0) throw fileError(file, "corrupt header: invalid encoding");
 
     const char* headerType = root->GetAttribute("header_type");
     const std::string_view header = headerType ? headerType : "UInt32";
@@ -371,7 +404,7 @@ void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long lon
     const bool bigEndian = byteOrder && std::strcmp(byteOrder, "BigEndian") == 0;
     const bool compressed = root->GetAttribute("compressor") != nullptr;
 
-    // The raw bytes start after the '_' that follows <AppendedData ...>.
+    // The data start after the '_' that follows <AppendedData ...>.
     std::ifstream in(file, std::ios::binary);
     std::string head(static_cast<std::size_t>(std::min<long long>(bytes, 1 << 20)), '\0');
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -381,18 +414,36 @@ void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long lon
     if (underscore == std::string::npos) throw fileError(file, "corrupt file: no start of appended data");
     const long long base = static_cast<long long>(underscore) + 1;
 
-    auto readWord = [&](long long at) -> std::optional<unsigned long long> {
-        if (at < 0 || at + wordBytes > bytes) return std::nullopt;
-        unsigned char raw[8] = {};
+    // The file bytes holding `count` header words at `at`: raw bytes, or their base64 run.
+    auto stored = [&](long long count) { return base64 ? (count * wordBytes + 2) / 3 * 4 : count * wordBytes; };
+    // The first `count` header words of the array stored at `at`.
+    auto readWords = [&](long long at, long long count) -> std::optional<std::vector<unsigned long long>> {
+        const long long length = stored(count);
+        if (at < 0 || length > bytes - at) return std::nullopt;
+        std::string text(static_cast<std::size_t>(length), '\0');
         in.clear();
         in.seekg(at);
-        if (!in.read(reinterpret_cast<char*>(raw), wordBytes)) return std::nullopt;
-        unsigned long long value = 0;
-        for (int b = 0; b < wordBytes; ++b)
-            value |= static_cast<unsigned long long>(raw[bigEndian ? wordBytes - 1 - b : b]) << (8 * b);
-        return value;
+        if (!in.read(text.data(), length)) return std::nullopt;
+        if (base64) {
+            auto decoded = decodeBase64(text);
+            if (!decoded || decoded->size() < static_cast<std::size_t>(count * wordBytes)) return std::nullopt;
+            text = std::move(*decoded);
+        }
+        std::vector<unsigned long long> words(static_cast<std::size_t>(count));
+        for (long long w = 0; w < count; ++w)
+            for (int b = 0; b < wordBytes; ++b) {
+                const auto byte = static_cast<unsigned char>(text[static_cast<std::size_t>(w * wordBytes + b)]);
+                words[static_cast<std::size_t>(w)] |= static_cast<unsigned long long>(byte)
+                                                      << (8 * (bigEndian ? wordBytes - 1 - b : b));
+            }
+        return words;
     };
+    // The data bytes the file can still hold from `at` on.
     const auto fileBytes = static_cast<unsigned long long>(bytes);
+    auto capacity = [&](long long at) {
+        const auto left = at < bytes ? static_cast<unsigned long long>(bytes - at) : 0ULL;
+        return base64 ? left / 4 * 3 : left;
+    };
     std::function<void(vtkXMLDataElement*)> check = [&](vtkXMLDataElement* element) {
         for (int i = 0; i < element->GetNumberOfNestedElements(); ++i) {
             vtkXMLDataElement* array = element->GetNestedElement(i);
@@ -400,27 +451,26 @@ void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long lon
             if (std::strcmp(array->GetName(), "DataArray") == 0 && format && std::strcmp(format, "appended") == 0) {
                 const char* name = array->GetAttribute("Name");
                 const std::string bad = std::string("corrupt data of array '") + (name ? name : "") + "'";
-                long long at = base + parseInteger(array->GetAttribute("offset")).value_or(0);
+                const long long at = base + parseInteger(array->GetAttribute("offset")).value_or(0);
                 if (!compressed) {
-                    const auto size = readWord(at);
-                    if (!size || *size > fileBytes - static_cast<unsigned long long>(at)) throw fileError(file, bad);
+                    const auto size = readWords(at, 1);
+                    if (!size || (*size)[0] > capacity(at + stored(1))) throw fileError(file, bad);
                     continue;
                 }
-                const auto blocks = readWord(at);
-                const auto blockSize = readWord(at + wordBytes);
-                const auto lastSize = readWord(at + 2 * wordBytes);
-                if (!blocks || !blockSize || !lastSize || *blocks > fileBytes / static_cast<unsigned>(wordBytes))
+                const auto first = readWords(at, 3);  // blocks, block size, last block size
+                if (!first) throw fileError(file, bad);
+                const unsigned long long blocks = (*first)[0], blockSize = (*first)[1], lastSize = (*first)[2];
+                if (blocks > fileBytes / static_cast<unsigned>(wordBytes)) throw fileError(file, bad);
+                if (blocks > 0 && (blockSize == 0 || blockSize > (1ULL << 31) || lastSize > blockSize))
                     throw fileError(file, bad);
-                if (*blocks > 0 && (*blockSize == 0 || *blockSize > (1ULL << 31) || *lastSize > *blockSize))
-                    throw fileError(file, bad);
-                at += 3 * wordBytes;
+                const auto words = readWords(at, 3 + static_cast<long long>(blocks));
+                if (!words) throw fileError(file, bad);
                 unsigned long long total = 0;
-                for (unsigned long long b = 0; b < *blocks; ++b, at += wordBytes) {
-                    const auto size = readWord(at);
-                    if (!size || *size > fileBytes) throw fileError(file, bad);
-                    total += *size;
+                for (std::size_t b = 3; b < words->size(); ++b) {
+                    if ((*words)[b] > fileBytes) throw fileError(file, bad);
+                    total += (*words)[b];
                 }
-                if (total > fileBytes - static_cast<unsigned long long>(std::min(at, bytes))) throw fileError(file, bad);
+                if (total > capacity(at + stored(3 + static_cast<long long>(blocks)))) throw fileError(file, bad);
             }
             check(array);
         }
@@ -492,7 +542,7 @@ void writeAtomically(const fs::path& path, const std::function<void(const fs::pa
     }
 }
 
-void writeVtu(const PointTable& table, const fs::path& file, bool binary)
+void writeVtu(const PointTable& table, const fs::path& file, VtuEncoding encoding)
 {
     checkTable(table, file);
     const vtkSmartPointer<vtkUnstructuredGrid> grid = toGrid(table);
@@ -502,22 +552,31 @@ void writeVtu(const PointTable& table, const fs::path& file, bool binary)
         messages->observe(writer);
         writer->SetInputData(grid);
         writer->SetFileName(tmp.c_str());
-        if (binary) {
-            writer->SetDataModeToAppended();
-            writer->EncodeAppendedDataOff();  // raw bytes, not base64
+        if (encoding == VtuEncoding::ascii) {
+            writer->SetDataModeToAscii();
+        } else {
+            if (encoding == VtuEncoding::inlineBase64) {
+                writer->SetDataModeToBinary();
+            } else {
+                writer->SetDataModeToAppended();
+                writer->SetEncodeAppendedData(encoding == VtuEncoding::appendedBase64 ? 1 : 0);
+            }
             writer->SetCompressorTypeToZLib();
             // Level 1: a third less CPU than VTK's default 5 for files 1% larger (measured on
             // 1e6 particles with 8 scalar fields).
             writer->SetCompressionLevel(1);
             writer->SetHeaderTypeToUInt64();  // blocks beyond 4 GiB
             messages->observe(writer->GetCompressor());
-        } else {
-            writer->SetDataModeToAscii();
         }
         const int ok = writer->Write();
         if (!ok || messages->any() || writer->GetErrorCode() != 0)
             throw fileError(file, "cannot write VTK file: " + messages->first());
     });
+}
+
+void writeVtu(const PointTable& table, const fs::path& file, bool binary)
+{
+    writeVtu(table, file, binary ? VtuEncoding::appendedBase64 : VtuEncoding::ascii);
 }
 
 PointTable readVtu(const fs::path& file)

@@ -1,5 +1,5 @@
 #pragma once
-// Particle output with VTK's own XML writer/reader (.vtu: vertex cells, appended binary,
+// Particle output with VTK's own XML writer/reader (.vtu: vertex cells, appended base64,
 // zlib-compressed, Float64), the .pvd collection ParaView opens as a time series, and
 // write-then-rename for every file.
 #include <filesystem>
@@ -16,14 +16,27 @@ namespace spherule {
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& writer);
 
-// `binary` false writes ASCII (writeFormat ascii). Round trip readVtu(writeVtu(t)) is bit-exact.
-// Binary: appended raw, zlib (level 1), UInt64 headers; points and real arrays Float64,
-// integer arrays Int64, field data Float64; one VTK_VERTEX cell per point.
+// How writeVtu stores the arrays. Binary output is zlib-compressed (level 1) blocks with
+// UInt64 headers, appended after the XML; base64 text, not raw bytes, because meshio 5.3
+// (Debian 12) misreads some raw appended files: it renumbers the arrays' offsets in place
+// while converting them, and a renumbered offset can equal a later array's raw one
+// (ARCHITECTURE.md "Output encoding", with the measured cost).
+enum class VtuEncoding {
+    ascii,           // writeFormat ascii
+    appendedBase64,  // writeFormat binary, the restart files
+    appendedRaw,     // what Spherule 0.1 wrote (readVtu still reads it: restarts); tests and bench/vtuEncoding
+    inlineBase64,    // each array's base64 inside its DataArray element; bench/vtuEncoding
+};
+
+// Round trip readVtu(writeVtu(t)) is bit-exact. Points and real arrays Float64, integer
+// arrays Int64, field data Float64; one VTK_VERTEX cell per point.
 // ASCII (VTK 9.1): values are printed shortest-round-trip, so exact except that -0.0 comes
 // back as +0.0; and a 3-component array whose norm overflows (|v| > ~1e154, inf) makes
 // VTK's own reader reject the file. Restart files are binary.
 // Throws spherule::Error naming `file` for an inconsistent table (array sizes, duplicate
 // names) or when the file cannot be written.
+void writeVtu(const PointTable& table, const std::filesystem::path& file, VtuEncoding encoding);
+// `binary` false writes ASCII (writeFormat ascii), true the appended base64 encoding.
 void writeVtu(const PointTable& table, const std::filesystem::path& file, bool binary = true);
 
 // Every point array keeps its name and component count; Float64 and Float32 arrays become

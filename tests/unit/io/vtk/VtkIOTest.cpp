@@ -141,6 +141,15 @@ TEST(Vtu, BinaryRoundTripIsBitExact)
     expectBitExact(table, readVtu(dir / "particles.vtu"));
 }
 
+// Restart from the raw appended files Spherule 0.1 wrote.
+TEST(Vtu, RawAppendedRoundTripIsBitExact)
+{
+    ScratchDir dir;
+    const PointTable table = sampleTable(1000);
+    writeVtu(table, dir / "particles.vtu", VtuEncoding::appendedRaw);
+    expectBitExact(table, readVtu(dir / "particles.vtu"));
+}
+
 TEST(Vtu, BinaryRoundTripKeepsNonFiniteValues)
 {
     ScratchDir dir;
@@ -197,6 +206,21 @@ TEST(Vtu, AsciiCannotHoldVectorsOfInfiniteNorm)
     expectBitExact(table, readVtu(dir / "binary.vtu"));
 }
 
+TEST(Vtu, InlineBase64CannotHoldVectorsOfInfiniteNorm)
+{
+    // Inline base64 shares ASCII's limitation (VTK 9.1 writes the norm range as an inline
+    // <InformationKey>), one reason the binary output is appended base64 instead.
+    ScratchDir dir;
+    PointTable table = sampleTable(200);
+    writeVtu(table, dir / "infinite.vtu", VtuEncoding::inlineBase64);
+    EXPECT_THROW(readVtu(dir / "infinite.vtu"), Error);
+    limitVectors(table.points);
+    for (PointArray& array : table.arrays)
+        if (array.components == 3) limitVectors(array.real);
+    writeVtu(table, dir / "finite.vtu", VtuEncoding::inlineBase64);
+    expectBitExact(table, readVtu(dir / "finite.vtu"));
+}
+
 TEST(Vtu, BinaryFileIsAppendedCompressedWithTypedArrays)
 {
     ScratchDir dir;
@@ -204,7 +228,7 @@ TEST(Vtu, BinaryFileIsAppendedCompressedWithTypedArrays)
     const std::string text = readText(dir / "particles.vtu");
     EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
     EXPECT_NE(text.find("header_type=\"UInt64\""), std::string::npos);
-    EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+    EXPECT_NE(text.find("<AppendedData encoding=\"base64\">"), std::string::npos);  // meshio misreads some raw ones
     EXPECT_NE(text.find("type=\"Int64\" Name=\"id\""), std::string::npos);
     EXPECT_NE(text.find("type=\"Int64\" Name=\"cellIndex\" NumberOfComponents=\"3\""), std::string::npos);
     EXPECT_NE(text.find("type=\"Float64\" Name=\"U\" NumberOfComponents=\"3\""), std::string::npos);
@@ -418,15 +442,17 @@ TEST(Vtu, TruncatedFileThrows)
 TEST(Vtu, CorruptCompressedDataThrows)
 {
     ScratchDir dir;
-    writeVtu(sampleTable(2000), dir / "full.vtu");
-    std::string text = readText(dir / "full.vtu");
-    const std::size_t data = text.find("<AppendedData encoding=\"raw\">");
-    ASSERT_NE(data, std::string::npos);
-    // Overwrite the middle of the compressed blocks: zlib must detect it.
-    const std::size_t start = data + (text.size() - data) / 2;
-    for (std::size_t i = start; i < start + 64; ++i) text[i] = static_cast<char>(text[i] ^ 0x5a);
-    std::ofstream(dir / "corrupt.vtu", std::ios::binary) << text;
-    expectCleanReadError(dir / "corrupt.vtu");
+    for (const VtuEncoding encoding : {VtuEncoding::appendedRaw, VtuEncoding::appendedBase64}) {
+        writeVtu(sampleTable(2000), dir / "full.vtu", encoding);
+        std::string text = readText(dir / "full.vtu");
+        const std::size_t data = text.find("<AppendedData encoding=");
+        ASSERT_NE(data, std::string::npos);
+        // Overwrite the middle of the compressed blocks: zlib must detect it.
+        const std::size_t start = data + (text.size() - data) / 2;
+        for (std::size_t i = start; i < start + 64; ++i) text[i] = static_cast<char>(text[i] ^ 0x5a);
+        std::ofstream(dir / "corrupt.vtu", std::ios::binary) << text;
+        expectCleanReadError(dir / "corrupt.vtu");
+    }
 }
 
 // Each of these once crashed VTK 9.1's reader (null array, division by zero) or made it
@@ -434,7 +460,7 @@ TEST(Vtu, CorruptCompressedDataThrows)
 TEST(Vtu, CorruptHeadersThrow)
 {
     ScratchDir dir;
-    writeVtu(sampleTable(300), dir / "full.vtu");
+    writeVtu(sampleTable(300), dir / "full.vtu", VtuEncoding::appendedRaw);
     const std::string good = readText(dir / "full.vtu");
     auto corrupted = [&](const std::string& name, const std::string& from, const std::string& to) {
         std::string text = good;
@@ -457,28 +483,37 @@ TEST(Vtu, CorruptHeadersThrow)
     for (std::size_t i = data + 8; i < data + 16; ++i) text[i] = '\0';
     std::ofstream(dir / "blockSize.vtu", std::ios::binary) << text;
     expectCleanReadError(dir / "blockSize.vtu");
+
+    // The same in base64: its first 32 characters are the words 1, 0, 0 (one block of size 0).
+    writeVtu(sampleTable(300), dir / "base64.vtu", VtuEncoding::appendedBase64);
+    text = readText(dir / "base64.vtu");
+    text.replace(text.find('_', text.find("<AppendedData")) + 1, 32, "AQAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA");
+    std::ofstream(dir / "blockSize64.vtu", std::ios::binary) << text;
+    expectCleanReadError(dir / "blockSize64.vtu");
 }
 
 TEST(Vtu, RandomByteFlipsNeverCrashOrPrint)
 {
     ScratchDir dir;
-    writeVtu(sampleTable(500), dir / "full.vtu");
-    const std::string good = readText(dir / "full.vtu");
-    std::mt19937_64 random(11);
-    int rejected = 0;
-    ::testing::internal::CaptureStderr();
-    for (int trial = 0; trial < 300; ++trial) {
-        std::string text = good;
-        for (int flip = 0; flip < 3; ++flip) text[random() % text.size()] = static_cast<char>(random());
-        std::ofstream(dir / "flipped.vtu", std::ios::binary) << text;
-        try {
-            readVtu(dir / "flipped.vtu");
-        } catch (const Error&) {
-            ++rejected;
+    for (const VtuEncoding encoding : {VtuEncoding::appendedBase64, VtuEncoding::appendedRaw}) {
+        writeVtu(sampleTable(500), dir / "full.vtu", encoding);
+        const std::string good = readText(dir / "full.vtu");
+        std::mt19937_64 random(11);
+        int rejected = 0;
+        ::testing::internal::CaptureStderr();
+        for (int trial = 0; trial < 300; ++trial) {
+            std::string text = good;
+            for (int flip = 0; flip < 3; ++flip) text[random() % text.size()] = static_cast<char>(random());
+            std::ofstream(dir / "flipped.vtu", std::ios::binary) << text;
+            try {
+                readVtu(dir / "flipped.vtu");
+            } catch (const Error&) {
+                ++rejected;
+            }
         }
+        EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+        EXPECT_GT(rejected, 250);  // almost every flip lands in compressed data or the header
     }
-    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
-    EXPECT_GT(rejected, 250);  // almost every flip lands in compressed data or the header
 }
 
 }  // namespace
