@@ -71,6 +71,12 @@ std::vector<std::pair<std::string, std::string>> TimeControls::problems() const
     else if (writeControl == WriteControl::timeStep && writeInterval != std::floor(writeInterval))
         found.emplace_back("writeInterval",
                            "must be a whole number of steps with writeControl timeStep, got " + str(writeInterval));
+    else if (writeControl != WriteControl::timeStep && std::isfinite(endTime) && std::isfinite(startTime) &&
+             (endTime - startTime) / writeInterval > maxOutputTimes)
+        found.emplace_back("writeInterval", "writeInterval " + str(writeInterval) + " gives " +
+                                                formatNumber((endTime - startTime) / writeInterval) + " output times from startTime " +
+                                                str(startTime) + " to endTime " + str(endTime) + ", more than " +
+                                                str(maxOutputTimes));
     if (purgeWrite < 0) found.emplace_back("purgeWrite", "must be 0 (keep all) or positive, got " + std::to_string(purgeWrite));
     if (timePrecision < 1 || timePrecision > 17)
         found.emplace_back("timePrecision", "must be between 1 and 17, got " + std::to_string(timePrecision));
@@ -80,6 +86,11 @@ std::vector<std::pair<std::string, std::string>> TimeControls::problems() const
     if (!(maxGrowth >= 1) || !std::isfinite(maxGrowth))
         found.emplace_back("maxGrowth", "must be at least 1, got " + str(maxGrowth));
     return found;
+}
+
+double collapseReferenceDeltaT(const TimeControls& c)
+{
+    return c.adjustTimeStep && c.maxDeltaT < TimeControls{}.maxDeltaT ? c.maxDeltaT : c.deltaT;
 }
 
 std::string describe(const TimeControls& c)

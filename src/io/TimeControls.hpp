@@ -51,6 +51,14 @@ struct TimeControls {
     std::vector<std::pair<std::string, std::string>> problems() const;
 };
 
+// More output times than this between startTime and endTime (writeInterval far below the
+// run's length) is an input error: the run would write for ever.
+inline constexpr double maxOutputTimes = 1e7;
+
+// The scale of the collapsed-time-step checks (physics/StepGuard.hpp, FlowGuard): maxDeltaT
+// where it caps an adjustable step, else deltaT.
+double collapseReferenceDeltaT(const TimeControls& controls);
+
 // Each choice as the controlDict writes it.
 const char* toString(StartFrom v);
 const char* toString(StopAt v);

@@ -1,5 +1,7 @@
 #include "particles/ParticleSet.hpp"
 
+#include <cmath>
+
 #include "core/Error.hpp"
 
 namespace spherule {
@@ -98,6 +100,29 @@ void ParticleSet<Dim>::reorder(const std::vector<Index>& newToOld)
     for (auto& f : scalars_) permute(f.values, newToOld, realScratch);
     for (auto& f : vectors_) permute(f.values, newToOld, vecScratch);
     for (auto& f : ints_) permute(f.values, newToOld, intScratch);
+}
+
+template <int Dim>
+std::optional<NonFiniteValue> ParticleSet<Dim>::findNonFinite() const
+{
+    auto scan = [](const std::string& name, const auto& values,
+                   auto finite) -> std::optional<NonFiniteValue> {
+        std::optional<NonFiniteValue> found;
+        for (std::size_t a = 0; a < values.size(); ++a) {
+            if (finite(values[a])) continue;
+            if (!found) found = NonFiniteValue{name, a, 0};
+            ++found->particles;
+        }
+        return found;
+    };
+    const auto finiteVector = [](const VecD& v) { return v.allFinite(); };
+    const auto finiteScalar = [](double v) { return std::isfinite(v); };
+    if (auto found = scan("position", position_, finiteVector)) return found;
+    for (const auto& f : scalars_)
+        if (auto found = scan(f.name, f.values, finiteScalar)) return found;
+    for (const auto& f : vectors_)
+        if (auto found = scan(f.name, f.values, finiteVector)) return found;
+    return std::nullopt;
 }
 
 template <int Dim>

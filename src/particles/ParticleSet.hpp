@@ -14,6 +14,14 @@ struct ScalarField { int slot = -1; };
 struct VectorField { int slot = -1; };
 struct IntField { int slot = -1; };
 
+// A NaN or infinity in the particle state: the field ("position" for the coordinates) and the
+// first particle (index) holding one.
+struct NonFiniteValue {
+    std::string field;
+    std::size_t particle = 0;
+    std::size_t particles = 0;  // how many particles hold one in that field
+};
+
 template <int Dim>
 class ParticleSet {
 public:
@@ -46,6 +54,10 @@ public:
 
     // Applies a permutation to every field: new particle i is old particle newToOld[i].
     void reorder(const std::vector<Index>& newToOld);
+
+    // The first real field (positions first, then in registration order, written or not)
+    // with a non-finite value; empty when every value is finite.
+    std::optional<NonFiniteValue> findNonFinite() const;
 
     // Output/restart: positions (z = 0 in 2D), `id` and every written field.
     PointTable toTable() const;

@@ -3,6 +3,7 @@ add_library(spherule_physics
     Simulation.cpp
     Modules.cpp
     StateIO.cpp
+    StepGuard.cpp
     heatConduction/ThermalProperties.cpp
     heatConduction/LatentHeatModel.cpp
     heatConduction/SensibleHeat.cpp

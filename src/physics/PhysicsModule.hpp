@@ -44,6 +44,9 @@ public:
     virtual std::string progress() const { return {}; }
     // Appended to the final summary: where this module's time went.
     virtual std::string timingSummary() const { return {}; }
+    // Appended to a failure the run's StepGuard finds (a non-finite value, a collapsed step):
+    // what this module's limit and fields were made of, for the diagnosis.
+    virtual std::string failureDiagnosis(const Simulation<Dim>& sim) const { return {}; }
 };
 
 }  // namespace spherule

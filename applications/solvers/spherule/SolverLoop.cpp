@@ -44,6 +44,7 @@ SolverLoop<Dim>::SolverLoop(const std::filesystem::path& caseDir, const PhysicsP
     sim_ = std::make_unique<Simulation<Dim>>(caseDir, physics, schemes, dx, log);
     sim_->registerStandardFields();
     modules_ = createModules(*sim_);
+    guard_ = std::make_unique<StepGuard<Dim>>(collapseReferenceDeltaT(time_->controls()));
     for (auto& m : modules_) m->registerFields(*sim_);
     const TimeState state = readState(*sim_, startName);
     if (state.timeIndex > 0) time_->restore(state.time, state.timeIndex, state.deltaT, state.deltaT0);
@@ -129,9 +130,10 @@ void SolverLoop<Dim>::step()
 
     for (auto& m : modules_) m->preStep(s);
     const TimeStepLimit limit = stabilityLimit();
+    stepLimit_ = limit;
+    guard_->checkLimit(s, limit, modules_);
     const double dt = time_->chooseDeltaT(limit.value, limit.name.empty() ? "none" : limit.name);
     stepDeltaT_ = dt;
-    stepLimit_ = limit;
     if (time_->exceedsStabilityLimit())
         log_.warning("the fixed deltaT " + formatNumber(dt) + " exceeds the " + limit.name + " stability limit " +
                      formatNumber(limit.value));
@@ -147,6 +149,7 @@ void SolverLoop<Dim>::step()
     for (auto& m : modules_) m->solidMotion(s, dt);
     for (auto& m : modules_) m->advect(s, dt);
     for (auto& m : modules_) m->phase(s);
+    guard_->checkFinite(s, time_->value(), dt, modules_);
     timers_.modules += watch.seconds();
 
     time_->advance();

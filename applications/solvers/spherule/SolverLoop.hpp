@@ -9,6 +9,7 @@
 #include "functionObjects/FunctionObject.hpp"
 #include "physics/PhysicsModule.hpp"
 #include "physics/StateIO.hpp"
+#include "physics/StepGuard.hpp"
 #include "time/Time.hpp"
 
 namespace spherule {
@@ -37,6 +38,7 @@ private:
     std::unique_ptr<Time> time_;
     std::unique_ptr<Simulation<Dim>> sim_;
     std::vector<std::unique_ptr<PhysicsModule<Dim>>> modules_;
+    std::unique_ptr<StepGuard<Dim>> guard_;  // every module's fields finite, every limit above its floor
     std::vector<std::unique_ptr<FunctionObject<Dim>>> functionObjects_;
     std::unique_ptr<PvdSeries> series_;
     std::vector<std::filesystem::path> written_;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/Format.hpp"
+#include "physics/StepGuard.hpp"
 #include "physics/flow/PressureProjection.hpp"
 #include "physics/flow/Viscosity.hpp"
 
@@ -32,9 +33,10 @@ template <int Dim>
 void FlowGuard<Dim>::checkCollapse(const Simulation<Dim>& sim) const
 {
     const TimeStepLimit limit = bindingLimit();
-    if (referenceDeltaT_ > 0 && limit.value < 1e-12 * referenceDeltaT_)
+    if (referenceDeltaT_ > 0 && limit.value < collapsedStepFraction * referenceDeltaT_)
         throw NumericalFailure("flow: the time step collapsed: the " + limit.name + " limit is " +
-                                   formatNumber(limit.value) + " s, below 1e-12 of maxDeltaT " +
+                                   formatNumber(limit.value) + " s, below " + formatNumber(collapsedStepFraction) +
+                                   " of maxDeltaT " +
                                    formatNumber(referenceDeltaT_) + " s (|u|max " + formatNumber(maxSpeed_) +
                                    " m/s, |a|max " + formatNumber(maxAcceleration_) + " m/s^2); " + diagnosis(0),
                                suspects(sim, 0));

@@ -21,8 +21,8 @@ class Viscosity;
 template <int Dim>
 class FlowGuard {
 public:
-    // referenceDeltaT: controlDict maxDeltaT (deltaT with adjustTimeStep no), the scale of the
-    // dt-collapse check.
+    // referenceDeltaT: collapseReferenceDeltaT of the controlDict (io/TimeControls.hpp), the
+    // scale of the dt-collapse check.
     explicit FlowGuard(double referenceDeltaT) : referenceDeltaT_(referenceDeltaT) {}
 
     // The velocity fields the checks read: U (u^{n+1} as it is being made) and u^n.
@@ -45,7 +45,8 @@ public:
     double maxSpeed() const { return maxSpeed_; }
     double maxAcceleration() const { return maxAcceleration_; }
 
-    // Throws when the binding limit fell below 1e-12 of the reference dt (a blow-up on its way).
+    // Throws when the binding flow limit fell below collapsedStepFraction (StepGuard.hpp) of the
+    // reference dt (a blow-up on its way).
     void checkCollapse(const Simulation<Dim>& sim) const;
     // The first hook that sees a step's dt calls this once per step: with a fixed dt
     // (adjustTimeStep no) the step may exceed this step's limits.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/Dictionary.hpp"
+#include "io/TimeControls.hpp"
 
 namespace spherule {
 
@@ -173,11 +174,7 @@ void readSolution(const std::filesystem::path& caseDir, FlowSettings& s)
 
 void readReferenceDeltaT(const std::filesystem::path& caseDir, FlowSettings& s)
 {
-    const Dictionary dict = readCaseDictionary(caseDir, "system/controlDict");
-    const bool adjust = dict.getSwitchOr("adjustTimeStep", true);
-    s.referenceDeltaT = adjust ? dict.getScalarOr("maxDeltaT", std::numeric_limits<double>::infinity(), dim::time)
-                               : dict.getScalarOr("deltaT", 0.0, dim::time);
-    if (!std::isfinite(s.referenceDeltaT)) s.referenceDeltaT = dict.getScalarOr("deltaT", 0.0, dim::time);
+    s.referenceDeltaT = collapseReferenceDeltaT(readTimeControls(readCaseDictionary(caseDir, "system/controlDict")));
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ struct FlowSettings {
     LinearSolverSettings pSolver, uSolver;
     std::optional<PressureReference> pRef;
 
-    // controlDict maxDeltaT (deltaT with adjustTimeStep no): the scale of the dt-collapse check.
+    // collapseReferenceDeltaT of the controlDict (maxDeltaT, or deltaT): the scale of the dt-collapse check.
     double referenceDeltaT = 0;
     SourceLocation physicsWhere;  // constant/physicsProperties, for errors about combinations
 };

@@ -261,17 +261,53 @@ void HeatConduction<Dim>::explicitStep(Simulation<Dim>& sim, double dt)
     const double* w = weight_.data();
     const double* Told = T.data();
     double* Tnew = nextT_.data();
-#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
+    const double T0 = properties_.T0;
+    double dissipation = 0, growth = 0, energy = 0;
+#pragma omp parallel for schedule(static) reduction(+ : dissipation, growth, energy) if (n >= parallelThreshold)
     for (std::size_t a = 0; a < n; ++a) {
         double coupled = 0;
         for (auto p = offset[a]; p < offset[a + 1]; ++p) coupled += w[p] * Told[neighbour[p]];
         const double Ta = Told[a];
         const double surface = -surfaceDelta_[a] * (surfaceAlpha_[a] * Ta + surfaceBeta_[a]);
-        Tnew[a] = Ta + dt / rhoC_[a] * (weightSum_[a] * Ta - coupled + surface);
+        const double power = weightSum_[a] * Ta - coupled + surface;
+        Tnew[a] = Ta + dt / rhoC_[a] * power;
         Q[a] += dt * V[a] * surface;
+        const double excess = Ta - T0;
+        dissipation -= V[a] * excess * power;
+        growth += V[a] * power * power / rhoC_[a];
+        energy += 0.5 * V[a] * rhoC_[a] * excess * excess;
     }
     T.swap(nextT_);
     updateSeconds_ += watch.seconds();
+    checkEnergy(sim, dt, dissipation, growth, energy);
+}
+
+// The particles whose T changed most in the step (at least half the largest change) are the
+// snapshot's offending ones: an unstable explicit step grows the particle-scale mode first.
+template <int Dim>
+void HeatConduction<Dim>::checkEnergy(const Simulation<Dim>& sim, double dt, double dissipation, double growth,
+                                      double energy)
+{
+    // Counted as a gain only above round-off.
+    const double gain = dt * (0.5 * dt * growth - dissipation);
+    const double ratio = dissipation > 0 ? 0.5 * dt * growth / dissipation : 0.0;
+    energyGains_ = gain > 1e-10 * energy && ratio > 1 ? energyGains_ + 1 : 0;
+    if (energyGains_ < energyGainsToFail_) return;
+    const auto& T = sim.particles[temperature_];
+    const std::vector<double>& Tstart = nextT_;  // swapped: the step's T^n
+    double largestChange = 0;
+    for (std::size_t a = 0; a < T.size(); ++a) largestChange = std::max(largestChange, std::abs(T[a] - Tstart[a]));
+    std::vector<std::size_t> suspects;
+    for (std::size_t a = 0; a < T.size(); ++a)
+        if (std::abs(T[a] - Tstart[a]) >= 0.5 * largestChange) suspects.push_back(a);
+    throw NumericalFailure("heatConduction: blow-up: for " + std::to_string(energyGains_) +
+                               " steps in a row the explicit heat step added thermal energy (dt S/2D = " +
+                               formatNumber(ratio, 4) + " > 1): dt " + formatNumber(dt) +
+                               " s is beyond the explicit scheme's stability limit, the Gershgorin bound " +
+                               formatNumber(gershgorinDeltaT_) + " s; lower timeStep.heat (" +
+                               formatNumber(timeStepFactor_) +
+                               ") in system/sphSchemes to at most 1, or choose heatTransfer { scheme implicit; }",
+                           suspects);
 }
 
 // Backward Euler on the same operator, rows scaled by V_a (symmetric positive definite):
@@ -410,6 +446,21 @@ std::string HeatConduction<Dim>::timingSummary() const
         o << ", solve " << formatNumber(solveSeconds_, 4) << " s (" << computes_ << " matrix set-ups " << formatNumber(computeSeconds_, 4)
           << " s; " << solveStatistics(solves_, iterations_, solver_->method()) << ")";
     o << '\n';
+    return o.str();
+}
+
+template <int Dim>
+std::string HeatConduction<Dim>::failureDiagnosis(const Simulation<Dim>& sim) const
+{
+    const auto& T = sim.particles[temperature_];
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const double t : T)
+        if (std::isfinite(t)) low = std::min(low, t), high = std::max(high, t);
+    std::ostringstream o;
+    o << "heat: T0 " << formatNumber(properties_.T0) << " K";
+    if (low <= high) o << ", finite T from " << formatNumber(low) << " to " << formatNumber(high) << " K";
+    o << ", max diffusivity k/(rho C) " << formatNumber(maxDiffusivity_) << " m^2/s, Gershgorin dt "
+      << formatNumber(gershgorinDeltaT_) << " s";
     return o.str();
 }
 

@@ -37,6 +37,7 @@ public:
     void phase(Simulation<Dim>& sim) override;
     std::string progress() const override;
     std::string timingSummary() const override;
+    std::string failureDiagnosis(const Simulation<Dim>& sim) const override;
 
     // The Gershgorin bound 2 / max_a sum_b |L_ab| of the current operator (before the
     // timeStep.heat factor), for tests and the log.
@@ -66,6 +67,12 @@ private:
     void updateSurfaceCoefficients(const std::vector<double>& T);
     void updateGershgorin();
     void explicitStep(Simulation<Dim>& sim, double dt);
+    // The explicit step's energy check, as the explicit viscous step's (SPEC.md 4): with
+    // E = 1/2 sum V rho C (T - T0)^2, D = -sum V (T - T0) P and S = sum V P^2/(rho C) (P the
+    // conduction power), the step changes E by dt (dt S/2 - D). Within the stability limit
+    // dt S/2D <= 1 (the Gershgorin bound guarantees it); beyond it E grows. Three steps in a row
+    // that add energy stop the run as a blow-up, before T runs away (to +-1e36 and beyond).
+    void checkEnergy(const Simulation<Dim>& sim, double dt, double dissipation, double growth, double energy);
     void implicitStep(Simulation<Dim>& sim, double dt);
     // Assembles (when needed) and solves the backward-Euler system from Tstart into solution_;
     // returns the dt the matrix was built with.
@@ -98,6 +105,8 @@ private:
 
     bool weightsBuilt_ = false;
     double gershgorinDeltaT_ = 0;
+    int energyGains_ = 0;  // consecutive explicit steps that added energy (checkEnergy)
+    static constexpr int energyGainsToFail_ = 3;
     double maxDiffusivity_ = 0;
 
     // Implicit scheme: the matrix row-scaled by V_a (SPD), its pattern kept while the

@@ -246,5 +246,26 @@ TEST(ReadTimeControls, StopAtWriteNowThroughTheFile)
     fs::remove_all(dir);
 }
 
+// An output count beyond maxOutputTimes is found when the controlDict is read, before the run
+// writes anything; writeControl timeStep counts steps, not times.
+TEST(ReadTimeControls, TooManyOutputTimesIsAnError)
+{
+    const Error e = errorOf("endTime 2;\ndeltaT 1e-3;\nwriteInterval 1e-300;\n");
+    EXPECT_EQ(e.entry(), "writeInterval");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_NE(e.message().find("2e+300 output times"), std::string::npos) << e.what();
+    EXPECT_NO_THROW(read("endTime 1;\ndeltaT 1e-3;\nwriteInterval 1e-7;\n"));  // exactly 1e7
+    EXPECT_NO_THROW(read("endTime 1;\ndeltaT 1e-3;\nwriteInterval 1;\nwriteControl timeStep;\n"));
+}
+
+TEST(ReadTimeControls, CollapseReferenceIsMaxDeltaTWhereItCapsTheStep)
+{
+    EXPECT_EQ(collapseReferenceDeltaT(read("endTime 1; deltaT 1e-3; writeInterval 0.1; maxDeltaT 0.01;")), 0.01);
+    EXPECT_EQ(collapseReferenceDeltaT(read("endTime 1; deltaT 1e-3; writeInterval 0.1;")), 1e-3);
+    EXPECT_EQ(collapseReferenceDeltaT(read("endTime 1; deltaT 1e-3; writeInterval 0.1; maxDeltaT 0.01;"
+                                           " adjustTimeStep no;")),
+              1e-3);
+}
+
 }  // namespace
 }  // namespace spherule

@@ -1,7 +1,10 @@
 """Bad heat-transfer input gives one located error (CASES.md: `FILE:LINE[:COL]: ENTRY:
 message`, exit status 1, nothing written): non-positive conductivity or capacity, T0
 missing or below 0 K, a solver tolerance of 1 or above, a dimension mismatch, an unknown keyword,
-an unknown scheme."""
+an unknown scheme. A run that goes unstable stops with a diagnosis (exit status 1, the failure
+snapshot written, the good time directories kept): T0 1e308 (T overflows to NaN), an
+explicit step 100 times its stability limit (T grows without bound), a density of 1e-300
+(the heat limit collapses to 2e-304 s)."""
 import os
 import re
 import sys
@@ -55,8 +58,50 @@ def main():
         passed &= not os.path.exists(os.path.join(case, "0", "particles.vtu"))
         ok &= passed
         print("%-22s exit %d  %s  %s" % (label, result.returncode, message, "ok" if passed else "FAIL"))
+    for file, text in ((PROPS, original), ("constant/physicsProperties", physics), ("system/sphSolution", solution)):
+        with open(os.path.join(case, file), "w") as fh:
+            fh.write(text)
+    ok &= run_time_failures(case)
     cleanup(case)
     return 0 if ok else 1
+
+
+def run_time_failures(case):
+    """Each probe runs spheruleParticles and spherule; spherule must stop with exit 1 and the
+    message, write failure/particles.vtu and leave 0/particles.vtu as it was."""
+    transport = "constant/transportProperties"
+    probes = [
+        ("T0 1e308", [(PROPS, "T0", "[0 0 0 1 0 0 0] 1e308")],
+         r"^blow-up: T of particle \d+ is not finite .*heat: T0 1e\+308 K.*failure snapshot"),
+        ("heat step x100", [("system/sphSchemes", "timeStep.heat", "100")],
+         r"^heatConduction: blow-up: for 3 steps in a row the explicit heat step added thermal energy "
+         r"\(dt S/2D = [\d.e+]+ > 1\).*lower timeStep.heat \(100\).*failure snapshot"),
+        ("rho 1e-300", [(transport, "solid.rho", "[1 -3 0 0 0 0 0] 1e-300"),
+                        (transport, "liquid.rho", "[1 -3 0 0 0 0 0] 1e-300")],
+         r"^the time step collapsed: the heat limit is 2\.\d+e-304 s, below 1e-12 of the reference step 1 s"
+         r".*max diffusivity k/\(rho C\) 1e\+300 m\^2/s.*failure snapshot"),
+    ]
+    saved = {f: open(os.path.join(case, f)).read() for f in (PROPS, transport, "system/sphSchemes")}
+    ok = True
+    for label, settings, pattern in probes:
+        casekit.clear_results(case)
+        for f, text in saved.items():
+            with open(os.path.join(case, f), "w") as fh:
+                fh.write(text)
+        for f, entry, value in settings:
+            casekit.set_entry(case, f, entry, value)
+        casekit.run(["spheruleParticles"], cwd=case)
+        before = casekit.snapshot(case)
+        result = casekit.run(["spherule"], cwd=case, check=False, timeout=120)
+        message = result.stderr.strip().splitlines()[-1] if result.stderr.strip() else ""
+        changed = casekit.changed_files(before, casekit.snapshot(case))
+        kept = not any(f.startswith("0" + os.sep) or f == os.path.join("0", "particles.vtu") for f in changed)
+        passed = (result.returncode == 1 and re.search(pattern, message) is not None and kept
+                  and os.path.exists(os.path.join(case, "failure", "particles.vtu")))
+        ok &= passed
+        print("%-22s exit %d  %s  %s" % (label, result.returncode, message[:400], "ok" if passed else "FAIL"))
+    casekit.clear_results(case)
+    return ok
 
 
 if __name__ == "__main__":
