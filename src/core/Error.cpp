@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "core/Format.hpp"
+
 namespace spherule {
 
 std::string SourceLocation::str() const
@@ -21,7 +23,7 @@ std::string compose(const SourceLocation& where, const std::string& entry, const
     std::string s;
     const std::string w = where.str();
     if (!w.empty()) s += w + ": ";
-    if (!entry.empty()) s += entry + ": ";
+    if (!entry.empty()) s += abbreviate(entry, 120) + ": ";
     return s + message;
 }
 }  // namespace

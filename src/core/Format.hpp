@@ -29,4 +29,12 @@ inline std::string formatShortest(double value)
     return buffer;
 }
 
+// Text echoed into a message (a token, a keyword, an entry path) cut to `length` characters
+// with an ellipsis: a runaway token (a megabyte of it) must not become the message.
+inline std::string abbreviate(const std::string& text, std::size_t length = 60)
+{
+    if (text.size() <= length) return text;
+    return text.substr(0, length) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 }  // namespace spherule

@@ -6,6 +6,7 @@ add_library(spherule_io
     DictionaryEditor.cpp
     PointTable.cpp
     VtkIO.cpp
+    WriteFailure.cpp
     FailureSnapshot.cpp
     DatWriter.cpp
     TimeControls.cpp

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <system_error>
 
 #include "core/Error.hpp"
+#include "io/WriteFailure.hpp"
 
 namespace spherule {
 
@@ -20,6 +22,13 @@ constexpr int valueWidth = 17;
 Error fileError(const fs::path& file, const std::string& message)
 {
     return Error(SourceLocation{file.string(), 0, 0}, "", message);
+}
+
+// A failed stream operation with the system's reason (errno cleared before it): "cannot write
+// row: no space left on device".
+Error streamError(const fs::path& file, const std::string& what)
+{
+    return fileError(file, errno != 0 ? what + ": " + systemErrorText(errno) : what);
 }
 
 fs::path unusedName(const fs::path& file)
@@ -60,8 +69,9 @@ DatWriter::DatWriter(fs::path file, std::vector<std::string> columns) : columns_
         if (ec) throw fileError(file, "cannot create directory '" + parent.string() + "': " + ec.message());
     }
     file_ = unusedName(file);
+    errno = 0;
     out_.open(file_, std::ios::out | std::ios::trunc);
-    if (!out_) throw fileError(file_, "cannot create file");
+    if (!out_) throw streamError(file_, "cannot create file");
 
     // The "# " of the header shifts its first name: the time column is padded to match.
     widths_.push_back(timeWidth);
@@ -70,8 +80,9 @@ DatWriter::DatWriter(fs::path file, std::vector<std::string> columns) : columns_
     appendPadded(header, "Time", widths_[0] - 2);
     for (std::size_t c = 0; c < columns_.size(); ++c) appendPadded(header, columns_[c].c_str(), widths_[c + 1]);
     header.erase(header.find_last_not_of(' ') + 1);
+    errno = 0;
     out_ << header << '\n' << std::flush;
-    if (!out_) throw fileError(file_, "cannot write header");
+    if (!out_) throw streamError(file_, "cannot write header");
 }
 
 void DatWriter::write(double time, std::span<const double> values)
@@ -89,8 +100,9 @@ void DatWriter::write(double time, std::span<const double> values)
     }
     row_.erase(row_.find_last_not_of(' ') + 1);
     row_ += '\n';
+    errno = 0;
     out_ << row_ << std::flush;  // a killed run keeps every row written so far
-    if (!out_) throw fileError(file_, "cannot write row");
+    if (!out_) throw streamError(file_, "cannot write row");
 }
 
 }  // namespace spherule

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/Format.hpp"
 #include "io/DictionaryParser.hpp"
 
 namespace spherule {
@@ -254,7 +255,7 @@ public:
     Error error(const Token& t, const std::string& message) const { return Error(t.where, path_, message); }
     Error found(const Token& t, const std::string& expected) const
     {
-        return error(t, "expected " + expected + ", found '" + describe(t) + "'");
+        return error(t, "expected " + expected + ", found '" + abbreviate(describe(t)) + "'");
     }
     void expectEnd(const std::string& after) const
     {
@@ -352,7 +353,7 @@ const Dictionary& Dictionary::subDict(const std::string& key) const
     const DictionaryEntry& e = require(*impl_, key);
     if (!e.dict)
         throw Error(e.tokens.empty() ? e.where : e.tokens.front().where, joinPath(impl_->path, key),
-                    "expected a sub-dictionary { ... }, found '" + tokensToString(e.tokens) + "'");
+                    "expected a sub-dictionary { ... }, found '" + abbreviate(tokensToString(e.tokens)) + "'");
     return *e.dict;
 }
 
@@ -394,7 +395,7 @@ long long Dictionary::getInt(const std::string& key) const
     long long value = 0;
     const char* first = t.text.data() + (t.text[0] == '+' ? 1 : 0);
     const auto result = std::from_chars(first, t.text.data() + t.text.size(), value);
-    if (result.ec != std::errc()) throw r.error(t, "integer '" + t.text + "' is out of range");
+    if (result.ec != std::errc()) throw r.error(t, "integer '" + abbreviate(t.text) + "' is out of range");
     r.expectEnd("the integer");
     return value;
 }
@@ -425,7 +426,7 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
     for (const std::string& c : choices) valid += (valid.empty() ? "" : " ") + c;
     const std::string suggestion = nearest(w, choices);
     throw Error(tokens(key).front().where, joinPath(impl_->path, key),
-                "invalid choice '" + w + "', expected one of: " + valid +
+                "invalid choice '" + abbreviate(w) + "', expected one of: " + valid +
                     (suggestion.empty() ? "" : " (did you mean " + suggestion + "?)"));
 }
 

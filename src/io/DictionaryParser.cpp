@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/Format.hpp"
+
 namespace spherule {
 
 namespace fs = std::filesystem;
@@ -330,7 +332,7 @@ std::string describe(const RawToken& t)
 {
     switch (t.kind) {
     case RawToken::Kind::string: return "\"" + t.text + "\"";
-    case RawToken::Kind::macro: return "$" + t.text;
+    case RawToken::Kind::macro: return "$" + abbreviate(t.text);
     case RawToken::Kind::end: return "the end of the file";
     default: return t.text;
     }
@@ -425,10 +427,21 @@ private:
     std::vector<ChainLink> chain_;          // files being read, for include loops
     int fileCount_ = 0;
 
+    // The ENTRY part of the errors between entries: the dictionary's path, or at the top of a
+    // file (no enclosing entry) the entry just read, where the damage usually is (a '}' too many
+    // after it).
+    static std::string betweenEntries(const Dictionary::Impl& dict, const std::string& previous)
+    {
+        if (!dict.path.empty() || previous.empty()) return dict.path;
+        return "after " + previous;
+    }
+
     void parseBody(Lexer& lexer, const Source& source, Dictionary::Impl& dict, int depth, const RawToken* open)
     {
+        std::string previous;  // the keyword of the last entry of this body
         for (;;) {
-            lexer.context = dict.path;
+            const std::string context = betweenEntries(dict, previous);
+            lexer.context = context;
             RawToken t = lexer.next();
             if (t.kind == RawToken::Kind::end) {
                 if (open)
@@ -441,20 +454,21 @@ private:
                     dict.closeBrace = t.begin;
                     return;
                 }
-                throw Error(lexer.at(t), dict.path, "unexpected '}' with no matching '{'");
+                throw Error(lexer.at(t), context, "unexpected '}' with no matching '{'");
             }
             if (t.is(';')) continue;  // an empty statement
             if (t.kind == RawToken::Kind::directive) {
-                directive(t, lexer, source, dict, depth);
+                directive(t, lexer, source, dict, depth, context);
                 continue;
             }
             if (t.kind == RawToken::Kind::macro) {
-                mergeMacro(t, lexer, dict);
+                mergeMacro(t, lexer, dict, context);
                 continue;
             }
             if (t.kind == RawToken::Kind::punctuation)
-                throw Error(lexer.at(t), dict.path, "expected a keyword, found '" + t.text + "'");
+                throw Error(lexer.at(t), context, "expected a keyword, found '" + t.text + "'");
             entry(t, lexer, source, dict, depth);
+            previous = t.text;
         }
     }
 
@@ -511,6 +525,7 @@ private:
         std::vector<OpenBracket> stack;
         bool haveValue = false;
         bool lastIsCount = false;  // last token could be the count of a counted list
+        bool lastIsNegativeCount = false;  // ... or was a negative integer, which no count can be
         RawToken last;
         std::size_t begin = noOffset;
         const auto missingSemicolon = [&] {
@@ -553,6 +568,9 @@ private:
                 if (stack.size() >= maxListDepth) throw Error(where, path, "lists nested too deeply");
                 OpenBracket o;
                 o.token = t;
+                if (t.is('(') && lastIsNegativeCount)
+                    throw Error(lexer.at(last), path,
+                                "counted list with the negative count " + last.text + " (a count is 0 or more)");
                 if (t.is('(') && lastIsCount) {
                     o.counted = true;
                     o.declared = static_cast<long long>(last.number);
@@ -586,12 +604,12 @@ private:
                         throw missingSemicolon();
                     }
                     if (haveValue || !stack.empty() || !following.is(';'))
-                        throw Error(where, path, "$" + t.text + " is a dictionary: it can only be the whole value (keyword $" +
+                        throw Error(where, path, "$" + abbreviate(t.text) + " is a dictionary: it can only be the whole value (keyword $" +
                                                      t.text + ";)");
                     lexer.next();  // the ';'
                     e.dict = *m.dict;
                     rebase(*e.dict, path);
-                    markOrigin(*e.dict, "$" + t.text);
+                    markOrigin(*e.dict, "$" + abbreviate(t.text));
                     e.valueBegin = t.begin;
                     e.valueEnd = t.end;
                     e.dict->impl().where = e.where;
@@ -609,6 +627,7 @@ private:
                 e.tokens.push_back(toToken(t, where));
             }
             lastIsCount = t.kind == RawToken::Kind::number && t.isInteger && t.text[0] != '-' && t.text[0] != '+';
+            lastIsNegativeCount = t.kind == RawToken::Kind::number && t.isInteger && t.text[0] == '-';
             haveValue = true;
             last = std::move(t);
         }
@@ -629,10 +648,10 @@ private:
                 name.remove_prefix(1);
                 --scope;
                 if (scope < 0)
-                    throw Error(lexer.at(t), path, "$" + t.text + ": there is no enclosing dictionary that far up");
+                    throw Error(lexer.at(t), path, "$" + abbreviate(t.text) + ": there is no enclosing dictionary that far up");
             }
         }
-        if (name.empty()) throw Error(lexer.at(t), path, "'$" + t.text + "' names no entry");
+        if (name.empty()) throw Error(lexer.at(t), path, "'$" + abbreviate(t.text) + "' names no entry");
         for (std::ptrdiff_t s = scope; s >= 0; --s) {
             if (const DictionaryEntry* e = resolve(*scopes_[static_cast<std::size_t>(s)], name)) return *e;
         }
@@ -654,27 +673,28 @@ private:
     }
 
     // `$dict;` alone: the entries of that dictionary are merged here (OpenFOAM behaviour).
-    void mergeMacro(const RawToken& t, Lexer& lexer, Dictionary::Impl& dict)
+    void mergeMacro(const RawToken& t, Lexer& lexer, Dictionary::Impl& dict, const std::string& context)
     {
-        const DictionaryEntry& m = lookupMacro(t, lexer, dict.path);
+        const DictionaryEntry& m = lookupMacro(t, lexer, context);
         if (!m.dict)
-            throw Error(lexer.at(t), dict.path,
-                        "$" + t.text + " is not a dictionary: only a dictionary macro can stand alone as an entry");
+            throw Error(lexer.at(t), context,
+                        "$" + abbreviate(t.text) + " is not a dictionary: only a dictionary macro can stand alone as an entry");
         Dictionary copy = *m.dict;  // the source may live in `dict` itself
         rebase(copy, dict.path);
-        markOrigin(copy, "$" + t.text);
+        markOrigin(copy, "$" + abbreviate(t.text));
         for (DictionaryEntry& e : copy.impl().entries) dict.add(std::move(e));
     }
 
-    void directive(const RawToken& t, Lexer& lexer, const Source& source, Dictionary::Impl& dict, int depth)
+    void directive(const RawToken& t, Lexer& lexer, const Source& source, Dictionary::Impl& dict, int depth,
+                   const std::string& context)
     {
         const bool optional = t.text == "#includeIfPresent" || t.text == "#sinclude";
         if (t.text != "#include" && !optional)
-            throw Error(lexer.at(t), dict.path, "unsupported directive '" + t.text + "'");
+            throw Error(lexer.at(t), context, "unsupported directive '" + abbreviate(t.text) + "'");
         const RawToken name = lexer.next();
         if (name.kind != RawToken::Kind::string)
-            throw Error(lexer.at(name), dict.path, t.text + " expects a quoted file name, found '" + describe(name) + "'");
-        if (name.text.empty()) throw Error(lexer.at(name), dict.path, t.text + " with an empty file name");
+            throw Error(lexer.at(name), context, t.text + " expects a quoted file name, found '" + abbreviate(describe(name)) + "'");
+        if (name.text.empty()) throw Error(lexer.at(name), context, t.text + " with an empty file name");
 
         const fs::path written(name.text);
         const fs::path file = written.is_absolute() ? written : source.directory / written;
@@ -683,18 +703,18 @@ private:
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) {
             if (optional) return;
-            throw Error(lexer.at(t), dict.path, "cannot open include file \"" + name.text + "\" (looked for " + file.string() + ")");
+            throw Error(lexer.at(t), context, "cannot open include file \"" + abbreviate(name.text) + "\" (looked for " + file.string() + ")");
         }
         const fs::path identity = fs::weakly_canonical(file, ec);
         for (const ChainLink& link : chain_) {
             if (!link.identity.empty() && link.identity == identity) {
                 std::string loop;
                 for (const ChainLink& l : chain_) loop += l.display + " -> ";
-                throw Error(lexer.at(t), dict.path, "include loop: " + loop + display);
+                throw Error(lexer.at(t), context, "include loop: " + loop + display);
             }
         }
-        if (chain_.size() > maxIncludeDepth) throw Error(lexer.at(t), dict.path, "includes nested too deeply");
-        const std::string text = readFileText(file, lexer.at(t), dict.path);
+        if (chain_.size() > maxIncludeDepth) throw Error(lexer.at(t), context, "includes nested too deeply");
+        const std::string text = readFileText(file, lexer.at(t), context);
 
         Source included;
         included.display = display;

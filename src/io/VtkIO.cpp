@@ -1,5 +1,7 @@
 #include "io/VtkIO.hpp"
 
+#include <cerrno>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -42,6 +44,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "core/Error.hpp"
+#include "io/WriteFailure.hpp"
 
 namespace spherule {
 
@@ -76,6 +79,7 @@ public:
 
     bool any() const { return !errors_.empty(); }
     std::string first() const { return errors_.empty() ? std::string("unknown VTK error") : errors_.front(); }
+    std::string firstOrEmpty() const { return errors_.empty() ? std::string() : errors_.front(); }
 
 private:
     // "ERROR: In file.cxx, line N\nvtkClass (0x...): text\n\n" -> "text"
@@ -514,9 +518,11 @@ void writeVtu(const PointTable& table, const fs::path& file, bool binary)
         } else {
             writer->SetDataModeToAscii();
         }
+        errno = 0;
         const int ok = writer->Write();
         if (!ok || messages->any() || writer->GetErrorCode() != 0)
-            throw fileError(file, "cannot write VTK file: " + messages->first());
+            throw fileError(file, "cannot write VTK file: " +
+                                      vtkWriteFailure(writer->GetErrorCode(), messages->firstOrEmpty(), errno));
     });
 }
 
@@ -616,10 +622,13 @@ void PvdSeries::write() const
          << "</VTKFile>\n";
     const std::string content = text.str();
     writeAtomically(file_, [&](const fs::path& tmp) {
+        errno = 0;
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         out << content;
         out.close();
-        if (!out) throw fileError(file_, "cannot write ParaView collection");
+        if (!out)
+            throw fileError(file_, "cannot write ParaView collection" +
+                                       (errno != 0 ? ": " + systemErrorText(errno) : std::string()));
     });
 }
 

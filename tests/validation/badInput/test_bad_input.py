@@ -117,7 +117,22 @@ CASES = [
      "system/controlDict", "escape", r"one plain name"),
     ("no initial particles", "spherule-fresh", lambda case: None,
      "0/particles.vtu", None, r"spheruleParticles"),
+    ("negative list count", "spheruleParticles", write("constant/domain", "min (-1 -1 0);\nmax (2 2 0);\nperiodic -1(x);\n"),
+     "constant/domain", "periodic", r"periodic: counted list with the negative count -1"),
+    ("stray brace names the entry", "spheruleParticles", append("constant/physicsProperties", "\n}\n"),
+     "constant/physicsProperties", None, r":\d+:1: after gravity: unexpected '\}'"),
+    ("one-megabyte token", "spheruleParticles", replace("system/sphSchemes", "kernel          quintic;", "kernel " + "q" * 1000000 + ";"),
+     "system/sphSchemes", "kernel", r"^(?=.{0,300}$).*kernel: invalid choice 'q{60}\.\.\. \(1000000 characters\)'"),
+    ("dictionary is a directory", "spherule", lambda case: (os.remove(os.path.join(case, "system/controlDict")),
+                                                             os.mkdir(os.path.join(case, "system/controlDict"))),
+     "system/controlDict", None, r"^system/controlDict: .* is a directory, not a file$"),
+    ("writeInterval 1e-300", "spherule", replace("system/controlDict", "writeInterval   0.25;", "writeInterval   1e-300;"),
+     "system/controlDict", "writeInterval", r"writeInterval: writeInterval 1e-300 gives 1e\+300 output times .* more than 1e\+07"),
 ]
+
+# Errors about a whole file, which have no line to give.
+FILE_LEVEL = ("constant/physicsProperties", "0/particles.vtu")
+WHOLE_FILE_CASES = ("dictionary is a directory",)
 
 ERROR_LINE = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+)(:\d+)?: (?P<rest>.+)$")
 
@@ -148,7 +163,7 @@ def check(name, app, edit, expected_file, needle, message):
         if not line.startswith(expected_file):
             problems.append("error does not name %s: %r" % (expected_file, line))
         match = ERROR_LINE.match(line)
-        if not match and expected_file not in ("constant/physicsProperties", "0/particles.vtu"):
+        if not match and expected_file not in FILE_LEVEL and name not in WHOLE_FILE_CASES:
             problems.append("not in the FILE:LINE[:COL]: ENTRY: message format: %r" % line)
         if needle_line is not None and match and int(match.group("line")) != needle_line:
             problems.append("error at line %s, expected line %d: %r" % (match.group("line"), needle_line, line))

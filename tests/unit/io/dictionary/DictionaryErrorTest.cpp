@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "DictionaryTestHelpers.hpp"
 #include "io/Dictionary.hpp"
@@ -44,8 +45,8 @@ TEST(DictionaryErrors, UnbalancedBracesAndParentheses)
               "f:2:1: regions: '{' opened here is never closed (reached the end of the file)");
     EXPECT_EQ(parseError("a\n{\n    b\n    {\n        c 1;\n    }\n"),
               "f:2:1: a: '{' opened here is never closed (reached the end of the file)");
-    EXPECT_EQ(parseError("a 1;\n}\nb 2;\n"), "f:2:1: unexpected '}' with no matching '{'");
-    EXPECT_EQ(parseError("s { a 1; } }\n"), "f:1:12: unexpected '}' with no matching '{'");
+    EXPECT_EQ(parseError("a 1;\n}\nb 2;\n"), "f:2:1: after a: unexpected '}' with no matching '{'");
+    EXPECT_EQ(parseError("s { a 1; } }\n"), "f:1:12: after s: unexpected '}' with no matching '{'");
     EXPECT_EQ(parseError("g (0 0 1;\n"), "f:1:3: g: '(' opened here is never closed (reached ';' at line 1)");
     EXPECT_EQ(parseError("s\n{\n    g ((0 1) (2 3);\n}\n"),
               "f:3:7: s.g: '(' opened here is never closed (reached ';' at line 3)");
@@ -62,7 +63,7 @@ TEST(DictionaryErrors, UnterminatedStringOrComment)
     EXPECT_EQ(parseError("a 1;\nT \"300 + x;\nb 2;\n"),
               "f:2:3: T: unterminated string: the line ends inside the quotes (end a line with '\\' to continue it)");
     EXPECT_EQ(parseError("T \"300"), "f:1:3: T: unterminated string: the file ends inside the quotes");
-    EXPECT_EQ(parseError("a 1;\n/* open\nb 2;\n"), "f:2:1: unterminated comment: '/*' has no closing '*/'");
+    EXPECT_EQ(parseError("a 1;\n/* open\nb 2;\n"), "f:2:1: after a: unterminated comment: '/*' has no closing '*/'");
     EXPECT_EQ(parseError("s { a 1; /* x }\n"), "f:1:10: s: unterminated comment: '/*' has no closing '*/'");
     EXPECT_EQ(parseError("a ${b;\n"), "f:1:3: a: unterminated '${': no closing '}'");
 }
@@ -85,14 +86,14 @@ TEST(DictionaryErrors, IncludeLoopAndMissingIncludeFile)
     dir.write("system/a", "x 1;\n#include \"b\"\n");
     dir.write("system/b", "y 1;\n\n#include \"a\"\n");
     EXPECT_EQ(errorOf([&] { Dictionary::read(dir.path() / "system/a", "system/a"); }),
-              "system/b:3:1: include loop: system/a -> system/b -> system/a");
+              "system/b:3:1: after y: include loop: system/a -> system/b -> system/a");
     dir.write("system/self", "s {\n#include \"self\"\n}\n");
     EXPECT_EQ(errorOf([&] { Dictionary::read(dir.path() / "system/self", "system/self"); }),
               "system/self:2:1: s: include loop: system/self -> system/self");
 
     dir.write("system/c", "x 1;\ny 2;\n#include \"missingFile\"\n");
     const std::string missing = errorOf([&] { Dictionary::read(dir.path() / "system/c", "system/c"); });
-    EXPECT_EQ(missing.rfind("system/c:3:1: cannot open include file \"missingFile\" (looked for ", 0), 0u) << missing;
+    EXPECT_EQ(missing.rfind("system/c:3:1: after y: cannot open include file \"missingFile\" (looked for ", 0), 0u) << missing;
     EXPECT_EQ(errorOf([&] { Dictionary::read(dir.path() / "system/nothing", "system/nothing"); }).rfind(
                   "system/nothing: cannot open file ", 0),
               0u);
@@ -102,7 +103,7 @@ TEST(DictionaryErrors, IncludeLoopAndMissingIncludeFile)
 TEST(DictionaryErrors, UnsupportedDirectives)
 {
     EXPECT_EQ(parseError("a 1;\n#includeEtc \"caseDicts/setConstraintTypes\"\n"),
-              "f:2:1: unsupported directive '#includeEtc'");
+              "f:2:1: after a: unsupported directive '#includeEtc'");
     EXPECT_EQ(parseError("s { #remove a }\n"), "f:1:5: s: unsupported directive '#remove'");
     EXPECT_EQ(parseError("a #calc \"1 + 2\";\n"), "f:1:3: a: unsupported directive '#calc' inside a value");
 }
@@ -113,6 +114,45 @@ TEST(DictionaryErrors, CountedListCountMismatch)
     EXPECT_EQ(parseError("l 2((1 2) 2(1 2 3));\n"), "f:1:11: l: counted list declares 2 elements but has 3");
     EXPECT_EQ(parseError("l 1((1 2) (3));\n"), "f:1:3: l: counted list declares 1 elements but has 2");
     EXPECT_EQ(parseError("x 1; l 3($x (2) 3);\n"), "");
+}
+
+TEST(DictionaryErrors, CountedListWithANegativeCount)
+{
+    EXPECT_EQ(parseError("a 1;\nl -3(1 2 3);\n"), "f:2:3: l: counted list with the negative count -3 (a count is 0 or more)");
+    EXPECT_EQ(parseError("s { l (1 -2 (3 4)); }\n"),
+              "f:1:10: s.l: counted list with the negative count -2 (a count is 0 or more)");
+    EXPECT_EQ(parseError("l (-3 (1 2 3));\n").empty(), false);
+    EXPECT_EQ(parseError("l (-3 1 2);\n"), "");  // a negative number not before a list is a value
+}
+
+// At the top of a file no entry encloses the error: it names the entry just read instead.
+TEST(DictionaryErrors, ErrorsBetweenTopLevelEntriesNameThePreviousEntry)
+{
+    const std::pair<const char*, const char*> cases[] = {
+        {"FoamFile { version 2.0; }\nheatTransfer { scheme explicit; }\n}\n",
+         "f:3:1: after heatTransfer: unexpected '}' with no matching '{'"},
+        {"a 1;\n(b 2);\n", "f:2:1: after a: expected a keyword, found '('"},
+        {"a 1;\n$a;\n", "f:2:1: after a: $a is not a dictionary: only a dictionary macro can stand alone as an entry"},
+        {"a 1;\n\"open\n",
+         "f:2:1: after a: unterminated string: the line ends inside the quotes (end a line with '\\' to continue it)"},
+        {"}\n", "f:1:1: unexpected '}' with no matching '{'"},  // before the first entry: nothing to name
+    };
+    for (const auto& [text, expected] : cases) EXPECT_EQ(parseError(text), expected) << text;
+}
+
+// A runaway token is echoed cut to 60 characters with its length, not whole.
+TEST(DictionaryErrors, LongTokensAreAbbreviatedInMessages)
+{
+    const std::string token(1000000, 'a');
+    const std::string message = errorOf([&] {
+        Dictionary::parse("kernel " + token + ";\n", "f").getChoice("kernel", {"quintic", "cubic"});
+    });
+    EXPECT_EQ(message, "f:1:8: kernel: invalid choice '" + std::string(60, 'a') +
+                           "... (1000000 characters)', expected one of: quintic cubic");
+    const std::string keyword = errorOf([&] { Dictionary::parse(token + " (1;\n", "f"); });
+    EXPECT_LT(keyword.size(), 400u) << keyword.substr(0, 400);
+    const std::string number = errorOf([&] { Dictionary::parse("n " + token + ";\n", "f").getScalar("n"); });
+    EXPECT_LT(number.size(), 400u) << number.substr(0, 400);
 }
 
 TEST(DictionaryErrors, ValueOfTheWrongKind)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "core/Error.hpp"
 #include "io/VtkIO.hpp"
+#include "io/WriteFailure.hpp"
 #include "ScratchDir.hpp"
 
 namespace spherule {
@@ -483,3 +485,19 @@ TEST(Vtu, RandomByteFlipsNeverCrashOrPrint)
 
 }  // namespace
 }  // namespace spherule
+
+// A full disk reads "no space left on device" whichever way VTK reports it (its own code, the
+// errno it stores as its code, or only errno); without any of them, VTK's message.
+TEST(WriteFailure, FullDiskIsNamed)
+{
+    // vtkErrorCode's values (VTK is private to spherule_io; WriteFailure.cpp asserts them).
+    constexpr unsigned long OutOfDiskSpaceError = 20007, UnknownError = 20008;
+    EXPECT_EQ(spherule::vtkWriteFailure(OutOfDiskSpaceError, "", 0), "no space left on device");
+    EXPECT_EQ(spherule::vtkWriteFailure(ENOSPC, "", 0), "no space left on device");
+    EXPECT_EQ(spherule::vtkWriteFailure(UnknownError, "", ENOSPC), "no space left on device");
+    EXPECT_EQ(spherule::vtkWriteFailure(EACCES, "", 0), "permission denied");
+    EXPECT_EQ(spherule::vtkWriteFailure(UnknownError, "Error opening output file", 0),
+              "Error opening output file");
+    EXPECT_EQ(spherule::vtkWriteFailure(0, "", 0), "unknown VTK error");
+    EXPECT_EQ(spherule::systemErrorText(ENOSPC), "no space left on device");
+}
