@@ -177,6 +177,7 @@ def check_lock_released_on_stop(fresh):
     """SIGTERM: the run writes its state, ends with exit 0 and removes its lock."""
     case = copy_of(fresh, "stopped")
     casekit.set_entry(case, "system/controlDict", "endTime", "1e9")
+    casekit.set_entry(case, "system/controlDict", "writeInterval", "1e9")  # at most 1e7 output times
     process = subprocess.Popen(["spherule"], cwd=case, env=casekit.environment(), stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, text=True)
     for line in process.stdout:  # the loop has started (and the lock is held) once this is printed
