@@ -11,8 +11,13 @@ std::string SourceLocation::str() const
     if (file.empty()) return {};
     std::string s = file;
     if (line > 0) {
-        s += ":" + std::to_string(line);
-        if (column > 0) s += ":" + std::to_string(column);
+        // Appended piecewise: GCC 12's -Wrestrict misfires on ":" + std::to_string(...) here.
+        s += ':';
+        s += std::to_string(line);
+        if (column > 0) {
+            s += ':';
+            s += std::to_string(column);
+        }
     }
     return s;
 }
