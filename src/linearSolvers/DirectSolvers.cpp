@@ -2,9 +2,14 @@
 // symmetric positive definite systems, UMFPACK (multifrontal LU) for general ones. The
 // symbolic analysis (fill-reducing ordering, elimination tree) runs only when the pattern
 // changes; each compute() refactorises numerically; one factor serves every right-hand side
-// (the three velocity components, SPEC.md section 6).
+// (the three velocity components, SPEC.md section 6). CHOLMOD with reusePreconditioner N keeps
+// a factor for up to N later matrices and solves them by CG preconditioned with it: particles
+// move little in a step, so the old factor is nearly the new inverse and CG needs a few
+// iterations instead of a numeric factorisation (SPEC.md section 5, the exact projection).
 #include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +25,30 @@ namespace {
 // Refinement steps x += A^-1 (b - A x) allowed when a solve misses the tolerance: one or
 // two recover the round-off lost on an ill-conditioned matrix.
 constexpr int maxRefinementSteps = 2;
+
+// A kept factor is dropped at the next compute() once its last CG solve cost more than the
+// average step since the factorisation (the factorisation's flops, counted as CG iterations,
+// plus the iterations so far, over the solves): the rule that minimises the mean cost per step
+// while the iterations grow. Counted in iterations, not seconds, so that results do not depend
+// on the machine's load.
+
+// An earlier matrix's factor as Eigen's CG preconditioner (the interface Eigen's CG calls).
+template <class Factorisation>
+class KeptFactorPreconditioner {
+public:
+    void setFactor(const Factorisation* factor) { factor_ = factor; }
+    template <class Matrix>
+    KeptFactorPreconditioner& analyzePattern(const Matrix&) { return *this; }
+    template <class Matrix>
+    KeptFactorPreconditioner& factorize(const Matrix&) { return *this; }
+    template <class Matrix>
+    KeptFactorPreconditioner& compute(const Matrix&) { return *this; }
+    Eigen::VectorXd solve(const Eigen::VectorXd& r) const { return factor_->solve(r); }
+    Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+private:
+    const Factorisation* factor_ = nullptr;
+};
 
 // FNV-1a over the pattern arrays: catches a broken patternChanged = false promise, which
 // would otherwise factorise with a stale symbolic analysis.
@@ -62,6 +91,14 @@ public:
         const std::string prefix = diagnosisPrefix(systemName_, method());
         matrix_ = nullptr;  // no solve with a stale factor after a failed compute()
         checkMatrix(A, prefix);
+        const double averageCost = (factorisationIterations_ + staleIterations_) / (reuses_ + 1);
+        if (factored_ && A.rows() == factoredSize_ && reuses_ < settings_.reusePreconditioner &&
+            (reuses_ == 0 || lastStaleIterations_ <= averageCost)) {
+            ++reuses_;
+            matrix_ = &A;
+            computeSeconds_ = clock.seconds();
+            return;
+        }
         const std::uint64_t hash = patternHash(A);
         const bool analyse = patternChanged || !analysed_ || hash != patternHash_;
         if (analyse) {
@@ -70,7 +107,14 @@ public:
             analysed_ = true;
             patternHash_ = hash;
         }
+        factored_ = false;
         factorise(A, prefix);
+        factored_ = true;
+        factoredSize_ = A.rows();
+        factorisationIterations_ = factorisationCostInIterations(A);
+        reuses_ = 0;
+        staleIterations_ = 0;
+        lastStaleIterations_ = 0;
         matrix_ = &A;
         computeSeconds_ = clock.seconds();
     }
@@ -86,6 +130,7 @@ public:
             report.seconds = clock.seconds();
             return report;
         }
+        if (reuses_ > 0) return solveWithKeptFactor(b, x, report, bNorm, clock);
         x = factorisation_.solve(b);
         report.iterations = 1;
         double residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
@@ -111,13 +156,53 @@ public:
 
 protected:
     virtual void analysePattern(const SparseMatrix& A, const std::string& prefix) = 0;
+    // CG on this matrix, preconditioned with the factor of an earlier one (reusePreconditioner),
+    // from the caller's x; falls back to a fresh factorisation when CG does not converge.
+    SolveReport solveWithKeptFactor(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double bNorm,
+                                    const Stopwatch& clock)
+    {
+        if (x.size() != b.size()) x.setZero(b.size());
+        cg_.preconditioner().setFactor(&factorisation_);
+        cg_.setTolerance(settings_.tolerance);
+        // Beyond the factorisation's own cost a fresh factor is cheaper.
+        cg_.setMaxIterations(std::clamp(static_cast<int>(factorisationIterations_), 1, settings_.maxIter));
+        cg_.compute(*matrix_);
+        x = cg_.solveWithGuess(b, x);
+        report.iterations = static_cast<int>(cg_.iterations());
+        report.residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+        lastStaleIterations_ = report.iterations;
+        staleIterations_ += report.iterations;
+        if (!(report.residual <= settings_.tolerance)) {
+            // The kept factor no longer fits this matrix: factorise it and solve directly.
+            const SparseMatrix& A = *matrix_;
+            reuses_ = settings_.reusePreconditioner;
+            compute(A, true);
+            SolveReport direct = solve(b, x);
+            direct.iterations += report.iterations;
+            direct.seconds = clock.seconds();
+            return direct;
+        }
+        report.converged = true;
+        report.seconds = clock.seconds();
+        return report;
+    }
+
     virtual void factorise(const SparseMatrix& A, const std::string& prefix) = 0;
+    // The last factorisation's cost in preconditioned CG iterations on A (reusePreconditioner).
+    virtual double factorisationCostInIterations(const SparseMatrix& A) const = 0;
 
     Factorisation factorisation_;
 
 private:
     const SparseMatrix* matrix_ = nullptr;  // the caller's A (see LinearSolver::compute)
     bool analysed_ = false;
+    bool factored_ = false;  // factorisation_ holds a factor (of an earlier or this matrix)
+    Eigen::Index factoredSize_ = 0;
+    int reuses_ = 0;  // matrices since the factor was computed
+    double factorisationIterations_ = 0;  // the factorisation's cost in CG iterations
+    double staleIterations_ = 0;          // CG iterations with the kept factor so far
+    int lastStaleIterations_ = 0;         // of the last solve with the kept factor
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, KeptFactorPreconditioner<Factorisation>> cg_;
     std::uint64_t patternHash_ = 0;
     double computeSeconds_ = 0;
     Eigen::VectorXd residualWork_;
@@ -165,6 +250,14 @@ private:
                         std::to_string(status) +
                         (status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory" : "") + ")");
     }
+
+    // CHOLMOD's flop count of the analysed factorisation against one CG iteration: two
+    // triangular solves with L (2 lnz multiply-adds each) and the product with A.
+    double factorisationCostInIterations(const SparseMatrix& A) const override
+    {
+        auto& common = const_cast<CholmodLLT&>(factorisation_).cholmod();
+        return common.fl / (4.0 * common.lnz + 2.0 * static_cast<double>(A.nonZeros()));
+    }
 };
 
 class UmfpackSolver final : public DirectSolver<UmfpackLU> {
@@ -192,6 +285,9 @@ private:
         throw Error(prefix + "numeric factorisation failed (UMFPACK status " + std::to_string(status) +
                     (status == UMFPACK_ERROR_out_of_memory ? ": out of memory" : "") + ")");
     }
+
+    // Never asked: UMFPACK keeps no factor (its reusePreconditioner is an input error).
+    double factorisationCostInIterations(const SparseMatrix&) const override { return 0; }
 };
 
 }  // namespace

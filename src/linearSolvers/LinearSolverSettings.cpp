@@ -34,7 +34,10 @@ const SettingsTable<LinearSolverSettings>& linearSolverSettingsTable()
             .integer("maxIter", &S::maxIter, range::atLeast(1), "iterative solvers: most iterations per solve")
             .integer("reusePreconditioner", &S::reusePreconditioner, range::atLeast(0, "(0: rebuild at every step)"),
                      "iterative solvers: steps that may keep the preconditioner built for an earlier matrix (rebuilt "
-                     "early when a solve needs more than twice the iterations of its first solve)");
+                     "early when a solve needs more than twice the iterations of its first solve); CHOLMOD: steps that "
+                     "may keep an earlier matrix's factor and solve by CG preconditioned with it, to the tolerance "
+                     "(refactorised once a solve costs more iterations than the mean step since the factorisation, its "
+                     "flops counted as iterations)");
     return table;
 }
 
@@ -49,10 +52,10 @@ LinearSolverSettings readLinearSolverSettings(const Dictionary& dict)
         if (const std::string why = detail::incompatibility(settings.solver, settings.preconditioner); !why.empty())
             throw dict.error(dict.found("preconditioner") ? "preconditioner" : "solver", why);
     }
-    if (settings.reusePreconditioner > 0 && detail::isDirectSolver(settings.solver))
-        throw dict.error("reusePreconditioner", settings.solver +
-                                                    " is a direct solver: it factorises every new matrix "
-                                                    "(remove the entry)");
+    if (settings.reusePreconditioner > 0 && settings.solver == "UMFPACK")
+        throw dict.error("reusePreconditioner", "UMFPACK factorises every new matrix: a kept factor preconditions "
+                                                "CG, which needs the symmetric positive definite systems of CHOLMOD "
+                                                "(remove the entry, or choose CHOLMOD)");
     return settings;
 }
 

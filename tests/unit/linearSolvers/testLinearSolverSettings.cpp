@@ -56,9 +56,10 @@ TEST(LinearSolverSettings, ReusePreconditioner)
     const std::string negative = errorOf("p\n{\n    reusePreconditioner -1;\n}\n");
     EXPECT_EQ(negative.rfind("system/sphSolution:3:", 0), 0u) << negative;
     EXPECT_NE(negative.find("p.reusePreconditioner: must be at least 0"), std::string::npos) << negative;
-    const std::string direct = errorOf("p\n{\n    solver CHOLMOD;\n    reusePreconditioner 3;\n}\n");
+    EXPECT_EQ(read("p { solver CHOLMOD; reusePreconditioner 20; }").reusePreconditioner, 20);  // kept factor
+    const std::string direct = errorOf("p\n{\n    solver UMFPACK;\n    reusePreconditioner 3;\n}\n");
     EXPECT_EQ(direct.rfind("system/sphSolution:4:", 0), 0u) << direct;
-    EXPECT_NE(direct.find("CHOLMOD is a direct solver"), std::string::npos) << direct;
+    EXPECT_NE(direct.find("UMFPACK factorises every new matrix"), std::string::npos) << direct;
 }
 
 TEST(LinearSolverSettings, PreconditionerDefaultsToTheSolversOwn)

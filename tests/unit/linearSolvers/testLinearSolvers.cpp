@@ -168,16 +168,20 @@ TEST(LinearSolver, AmgIterationsStayFlatAsNGrows)
 // - a solve against the old matrix would leave a residual of order 1 on the new one.
 class ReusedPreconditioner : public ::testing::TestWithParam<Method> {};
 
-TEST_P(ReusedPreconditioner, MeetsToleranceOnTheNewMatrix)
+// A 2D lattice Laplacian of the given stencil radius and diagonal shift.
+SparseMatrix squareLattice(int cellsPerSide, double radius, double shift)
 {
     LatticeSystemOptions options;
-    options.cellsPerSide = 50;
-    options.radius = 2;
-    options.shift = 0.05;
-    const SparseMatrix first = latticeLaplacian(options);
-    options.radius = 2.3;
-    options.shift = 0.08;
-    const SparseMatrix second = latticeLaplacian(options);
+    options.cellsPerSide = cellsPerSide;
+    options.radius = radius;
+    options.shift = shift;
+    return latticeLaplacian(options);
+}
+
+TEST_P(ReusedPreconditioner, MeetsToleranceOnTheNewMatrix)
+{
+    const SparseMatrix first = squareLattice(50, 2, 0.05);
+    const SparseMatrix second = squareLattice(50, 2.3, 0.08);
     ASSERT_NE(second.nonZeros(), first.nonZeros());
     const Eigen::VectorXd exact = manufacturedSolution(first.rows());
 
@@ -205,6 +209,36 @@ INSTANTIATE_TEST_SUITE_P(Methods, ReusedPreconditioner,
                          ::testing::Values(Method{"CG", "jacobi"}, Method{"CG", "incompleteCholesky"},
                                            Method{"CG", "amg"}, Method{"BiCGSTAB", "ILUT"}),
                          [](const auto& nameInfo) { return nameInfo.param.name(); });
+
+// CHOLMOD with reusePreconditioner: a matrix near the factored one (particles moved a little)
+// is solved by CG with the kept factor in a few iterations; a far one (another stencil) is
+// still solved to tolerance, by a fresh factorisation once CG gives up or needs too many.
+TEST(KeptFactor, SolvesNearbyMatricesInAFewIterationsAndFarOnesToTolerance)
+{
+    const SparseMatrix factored = squareLattice(40, 2, 0.05);
+    const SparseMatrix nearby = squareLattice(40, 2, 0.0505);
+    const SparseMatrix far = squareLattice(40, 2.6, 0.2);
+    const Eigen::VectorXd exact = manufacturedSolution(factored.rows());
+
+    LinearSolverSettings settings = settingsFor(Method{"CHOLMOD", "none"}, 1e-10);
+    settings.reusePreconditioner = 5;
+    auto solver = LinearSolver::create("p", settings);
+    Eigen::VectorXd x;
+    solver->compute(factored, true);
+    EXPECT_EQ(solver->solve(factored * exact, x).iterations, 1);  // the direct solve
+    for (const SparseMatrix* A : {&nearby, &far}) {
+        const Eigen::VectorXd b = *A * exact;
+        solver->compute(*A, true);
+        x.setZero(A->rows());
+        const SolveReport report = solver->solve(b, x);
+        EXPECT_TRUE(report.converged);
+        EXPECT_LE(trueRelativeResidual(*A, b, x), 1e-10);
+        EXPECT_LE((x - exact).norm() / exact.norm(), 1e-7);
+        if (A == &nearby) {
+            EXPECT_LE(report.iterations, 4) << "kept factor, nearby matrix";
+        }
+    }
+}
 
 class NonSymmetric : public ::testing::TestWithParam<Method> {};
 
