@@ -53,6 +53,10 @@ const SettingsTable<FlowSettings>& flowOptionsTable()
                     "viscous step: implicit Helmholtz solve (paper eq. 17) or explicit (eq. 8)")
             .choice("viscousOperator", &F::viscousOperator, viscousOperatorChoices(),
                     "the viscous term: the paper's Laplacian or the pairwise momentum-conserving form")
+            .switchSetting("viscousIsotropy", &F::viscousIsotropy,
+                           "momentumConserving: per-particle pair weights that remove the lattice's fourth-moment "
+                           "anisotropy (quintic h = dx: shear 0.83-1.17 of mu along axis and diagonal; SPEC.md 2)")
+            .shownIf([](const F& s) { return s.viscousOperator == ViscousOperator::momentumConserving; })
             .choice("solidMotion", &F::solidMotion, solidMotionChoices(),
                     "solid particles: rigid bodies, fixed, or a liquid of solid.mu (viscous needs solid.mu above "
                     "liquid.mu and warns below 1e3 times; SPEC.md 7)")
@@ -92,6 +96,9 @@ namespace {
 void readFlowOptions(const Dictionary& o, FlowSettings& s)
 {
     flowOptionsTable().read(o, s);
+    if (s.viscousIsotropy && s.viscousOperator == ViscousOperator::laplacian)
+        throw o.error("viscousIsotropy", "corrects the momentumConserving operator; the laplacian form's sums are "
+                                         "isotropic already: set viscousOperator momentumConserving, or remove the entry");
     // The density-invariance source is a per-step position correction: carried in p^n into the
     // next step it would be applied again and again, an integrating spring that freezes the
     // particles (S4: the drop no longer spreads, 139 / 138 / 136 degrees for 120 / 90 / 60).

@@ -43,6 +43,8 @@ struct PressureReference {
 struct FlowSettings {
     ViscosityScheme viscosity = ViscosityScheme::implicitEuler;
     ViscousOperator viscousOperator = ViscousOperator::momentumConserving;
+    // Fourth-moment isotropy weights of the momentum-conserving pairs (SPEC.md 2, eq. V1-V4).
+    bool viscousIsotropy = false;
     SolidMotion solidMotion = SolidMotion::rigid;
     bool shifting = false;
     Advection advection = Advection::implicit;

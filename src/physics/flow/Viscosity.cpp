@@ -9,6 +9,11 @@
 
 namespace spherule {
 
+namespace {
+// Bounds of the isotropy weight w_ab (SPEC.md eq. V1).
+constexpr double minIsotropyWeight = 0.5, maxIsotropyWeight = 1.5;
+}  // namespace
+
 template <int Dim>
 Viscosity<Dim>::Viscosity(const FlowSettings& settings) : settings_(settings)
 {
@@ -24,18 +29,35 @@ void Viscosity<Dim>::update(const Simulation<Dim>& sim, const std::vector<double
     const auto& m = sim.particles[sim.fields.mass];
     const std::size_t n = sim.particles.size();
     const bool laplacian = settings_.viscousOperator == ViscousOperator::laplacian;
+    const bool isotropy = settings_.viscousIsotropy && !laplacian;
     const ViscosityMean mean = settings_.viscosityMean;
     coefficient_.resize(nl.pairs());
+    if (isotropy) isotropyCoefficients_.resize(n);
     mass_ = m;
     fixed_ = fixed;
+    // Row sums of |L| for the Gershgorin bound, over the final coefficients: the diagonal
+    // block and the pair blocks.
+    auto gershgorinRow = [&](std::size_t a) {
+        if (fixed[a]) return 0.0;  // Dirichlet rows do not evolve
+        if (laplacian) {
+            double offScalar = 0;
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) offScalar += std::abs(coefficient_[p]);
+            return 2.0 * offScalar / m[a];
+        }
+        Eigen::Matrix<double, Dim, Dim> diagonal = Eigen::Matrix<double, Dim, Dim>::Zero();
+        Vec<Dim> offRow = Vec<Dim>::Zero();
+        for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+            const Eigen::Matrix<double, Dim, Dim> block = coefficient_[p] * nl.rab[p] * nl.rab[p].transpose();
+            diagonal += block;
+            offRow += block.cwiseAbs().rowwise().sum();
+        }
+        return (diagonal.cwiseAbs().rowwise().sum() + offRow).maxCoeff() / m[a];
+    };
     bool active = false;
     double maxRow = 0;
 #pragma omp parallel for schedule(static) reduction(|| : active) reduction(max : maxRow)
     for (std::size_t a = 0; a < n; ++a) {
-        // Row sums of |L| for the Gershgorin bound: the diagonal block and the pair blocks.
-        Eigen::Matrix<double, Dim, Dim> diagonal = Eigen::Matrix<double, Dim, Dim>::Zero();
-        Vec<Dim> offRow = Vec<Dim>::Zero();
-        double offScalar = 0;
+        IsotropyGram<Dim> gram;
         for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
             const int b = nl.neighbour[p];
             const double muAB = pairViscosity(mean, mu[a], mu[b]);
@@ -48,21 +70,30 @@ void Viscosity<Dim>::update(const Simulation<Dim>& sim, const std::vector<double
                     c = 2.0 * (Dim + 2) * V[a] * V[b] * muAB * nl.F[p] / (nl.r[p] * nl.r[p]);
             }
             coefficient_[p] = c;
-            if (laplacian) {
-                offScalar += std::abs(c);
-            } else {
-                const Eigen::Matrix<double, Dim, Dim> block = c * nl.rab[p] * nl.rab[p].transpose();
-                diagonal += block;
-                offRow += block.cwiseAbs().rowwise().sum();
-            }
+            if (isotropy) gram.add(nl.rab[p], nl.r[p], c);
         }
-        if (fixed[a]) continue;  // Dirichlet rows do not evolve
-        double row = 0;
-        if (laplacian)
-            row = 2.0 * offScalar;
+        if (isotropy)
+            isotropyCoefficients_[a] = gram.solve();
         else
-            row = (diagonal.cwiseAbs().rowwise().sum() + offRow).maxCoeff();
-        maxRow = std::max(maxRow, row / m[a]);
+            maxRow = std::max(maxRow, gershgorinRow(a));
+    }
+    if (isotropy) {
+        // The pair weights of SPEC.md eq. V1: the second pass needs every particle's x.
+#pragma omp parallel for schedule(static) reduction(max : maxRow)
+        for (std::size_t a = 0; a < n; ++a) {
+            const auto& xa = isotropyCoefficients_[a];
+            for (auto p = nl.offset[a]; p < nl.offset[a + 1]; ++p) {
+                const auto& xb = isotropyCoefficients_[nl.neighbour[p]];
+                // The clamp keeps t_ab w_ab <= 0 (SPD, dissipative) where a sparse neighbourhood's
+                // Gram system is near-singular; it does not bind on a lattice or a disc's surface
+                // (w in 0.72-1.47 there, SPEC.md 2).
+                const double weight = std::clamp(
+                    1.0 + 0.5 * (xa + xb).dot(IsotropyBasis<Dim>::at(nl.rab[p], nl.r[p])), minIsotropyWeight,
+                    maxIsotropyWeight);
+                coefficient_[p] *= weight;
+            }
+            maxRow = std::max(maxRow, gershgorinRow(a));
+        }
     }
     active_ = active;
     gershgorinDeltaT_ = maxRow > 0 ? 2.0 / maxRow : std::numeric_limits<double>::infinity();

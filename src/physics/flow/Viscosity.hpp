@@ -5,7 +5,9 @@
 //       s_ab = 2 mu_ab V_a V_b F_ab (mu_a + mu_b read as 2 mu_ab);
 //   momentumConserving (Monaghan / Espanol-Revenga, Weiler et al. 2018):
 //       m_a du_a/dt = sum_b t_ab r_ab (r_ab . (u_a - u_b)),  t_ab = 2(d+2) V_a V_b mu_ab F_ab / r^2
-//       (zero for rigid rotation; conserves linear and angular momentum).
+//       (zero for rigid rotation; conserves linear and angular momentum);
+//       viscousIsotropy multiplies t_ab by the symmetric weight w_ab of SPEC.md eq. V1-V4, which
+//       removes the lattice's fourth-moment anisotropy (quintic h = dx: 0.83-1.17 -> 0.999).
 // Implicit: backward Euler, m_a u*_a/dt - (operator)(u*) = m_a u^n_a/dt: one SPD matrix for
 // all components (laplacian) or one SPD block system of size Dim N (momentumConserving).
 // Explicit: forward Euler with the Gershgorin limit of the assembled operator, the operator on
@@ -32,6 +34,7 @@
 #include "physics/Simulation.hpp"
 #include "physics/flow/FlowSettings.hpp"
 #include "physics/flow/RigidBodies.hpp"
+#include "physics/flow/ViscousIsotropy.hpp"
 
 namespace spherule {
 
@@ -80,7 +83,9 @@ private:
 
     FlowSettings settings_;
     std::unique_ptr<LinearSolver> solver_;
-    std::vector<double> coefficient_;  // s_ab or t_ab per pair
+    std::vector<double> coefficient_;  // s_ab or t_ab (times w_ab with viscousIsotropy) per pair
+    // Per particle x_a of the isotropy weights (SPEC.md eq. V4), with viscousIsotropy.
+    std::vector<typename IsotropyBasis<Dim>::Vector> isotropyCoefficients_;
     std::vector<double> mass_;
     std::vector<char> fixed_;
     bool active_ = false;

@@ -10,7 +10,8 @@ namespace {
 TEST(FlowSettings, OptionLineOfTheDefaults)
 {
     EXPECT_EQ(describeFlowOptions(FlowSettings{}),
-              "  flow                 { viscosity implicit; viscousOperator momentumConserving; solidMotion rigid; "
+              "  flow                 { viscosity implicit; viscousOperator momentumConserving; viscousIsotropy off; "
+              "solidMotion rigid; "
               "shifting off; advection implicit; projection approximate; gradientCorrection off; densityInvariance 0; "
               "artificialStress 0; incrementalPressure off; }\n");
 }
