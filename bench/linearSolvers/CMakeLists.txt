@@ -2,3 +2,6 @@
 add_executable(bench_linearSolvers benchLinearSolvers.cpp)
 target_include_directories(bench_linearSolvers PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/linearSolvers)
 target_link_libraries(bench_linearSolvers PRIVATE spherule_linearSolvers OpenMP::OpenMP_CXX)
+# benchmark: CSR matrix-vector product rate per core (the yardstick of bench/flow/stepCost3d.py)
+add_executable(bench_csrProduct benchCsrProduct.cpp)
+target_link_libraries(bench_csrProduct PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
