@@ -7,7 +7,6 @@
 // move little in a step, so the old factor is nearly the new inverse and CG needs a few
 // iterations instead of a numeric factorisation (SPEC.md section 5, the exact projection).
 #include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
 #include <algorithm>
 #include <cmath>
@@ -31,24 +30,6 @@ constexpr int maxRefinementSteps = 2;
 // plus the iterations so far, over the solves): the rule that minimises the mean cost per step
 // while the iterations grow. Counted in iterations, not seconds, so that results do not depend
 // on the machine's load.
-
-// An earlier matrix's factor as Eigen's CG preconditioner (the interface Eigen's CG calls).
-template <class Factorisation>
-class KeptFactorPreconditioner {
-public:
-    void setFactor(const Factorisation* factor) { factor_ = factor; }
-    template <class Matrix>
-    KeptFactorPreconditioner& analyzePattern(const Matrix&) { return *this; }
-    template <class Matrix>
-    KeptFactorPreconditioner& factorize(const Matrix&) { return *this; }
-    template <class Matrix>
-    KeptFactorPreconditioner& compute(const Matrix&) { return *this; }
-    Eigen::VectorXd solve(const Eigen::VectorXd& r) const { return factor_->solve(r); }
-    Eigen::ComputationInfo info() const { return Eigen::Success; }
-
-private:
-    const Factorisation* factor_ = nullptr;
-};
 
 // FNV-1a over the pattern arrays: catches a broken patternChanged = false promise, which
 // would otherwise factorise with a stale symbolic analysis.
@@ -91,10 +72,8 @@ public:
         const std::string prefix = diagnosisPrefix(systemName_, method());
         matrix_ = nullptr;  // no solve with a stale factor after a failed compute()
         checkMatrix(A, prefix);
-        const double averageCost = (factorisationIterations_ + staleIterations_) / (reuses_ + 1);
-        if (factored_ && A.rows() == factoredSize_ && reuses_ < settings_.reusePreconditioner &&
-            (reuses_ == 0 || lastStaleIterations_ <= averageCost)) {
-            ++reuses_;
+        if (keepsFactorFor(A.rows())) {
+            keepFactor([&A](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = A * x; }, [&A]() -> const SparseMatrix& { return A; });
             matrix_ = &A;
             computeSeconds_ = clock.seconds();
             return;
@@ -119,10 +98,30 @@ public:
         computeSeconds_ = clock.seconds();
     }
 
+    bool keepsFactorFor(Eigen::Index rows) const final
+    {
+        const double averageCost = (factorisationIterations_ + staleIterations_) / (reuses_ + 1);
+        return factored_ && rows == factoredSize_ && reuses_ < settings_.reusePreconditioner &&
+               (reuses_ == 0 || lastStaleIterations_ <= averageCost);
+    }
+
+    void computeOperator(Eigen::Index rows, Operator apply, std::function<const SparseMatrix&()> assemble) final
+    {
+        if (!keepsFactorFor(rows)) {
+            compute(assemble(), true);
+            return;
+        }
+        const Stopwatch clock;
+        matrix_ = nullptr;
+        keepFactor(std::move(apply), std::move(assemble));
+        computeSeconds_ = clock.seconds();
+    }
+
     SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) final
     {
         const Stopwatch clock;
-        SolveStart start = startSolve(systemName_, method(), computeSeconds_, matrix_, b, x);
+        SolveStart start = reuses_ > 0 ? startSolve(systemName_, method(), computeSeconds_, factoredSize_, b, x)
+                                       : startSolve(systemName_, method(), computeSeconds_, matrix_, b, x);
         SolveReport& report = start.report;
         const std::string& prefix = start.prefix;
         const double bNorm = start.bNorm;
@@ -156,25 +155,23 @@ public:
 
 protected:
     virtual void analysePattern(const SparseMatrix& A, const std::string& prefix) = 0;
-    // CG on this matrix, preconditioned with the factor of an earlier one (reusePreconditioner),
-    // from the caller's x; falls back to a fresh factorisation when CG does not converge.
+    // CG on this matrix (apply_), preconditioned with the factor of an earlier one
+    // (reusePreconditioner), from the caller's x; falls back to a fresh factorisation of the
+    // assembled matrix when CG does not converge.
     SolveReport solveWithKeptFactor(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double bNorm,
                                     const Stopwatch& clock)
     {
-        if (x.size() != b.size()) x.setZero(b.size());
-        cg_.preconditioner().setFactor(&factorisation_);
-        cg_.setTolerance(settings_.tolerance);
         // Beyond the factorisation's own cost a fresh factor is cheaper.
-        cg_.setMaxIterations(std::clamp(static_cast<int>(factorisationIterations_), 1, settings_.maxIter));
-        cg_.compute(*matrix_);
-        x = cg_.solveWithGuess(b, x);
-        report.iterations = static_cast<int>(cg_.iterations());
-        report.residual = relativeResidual(*matrix_, b, x, bNorm, residualWork_);
+        const int maxIterations = std::clamp(static_cast<int>(factorisationIterations_), 1, settings_.maxIter);
+        report.iterations = preconditionedCG(b, x, bNorm, maxIterations);
+        apply_(x, residualWork_);
+        residualWork_ = b - residualWork_;
+        report.residual = residualWork_.norm() / bNorm;
         lastStaleIterations_ = report.iterations;
         staleIterations_ += report.iterations;
         if (!(report.residual <= settings_.tolerance)) {
             // The kept factor no longer fits this matrix: factorise it and solve directly.
-            const SparseMatrix& A = *matrix_;
+            const SparseMatrix& A = assemble_();
             reuses_ = settings_.reusePreconditioner;
             compute(A, true);
             SolveReport direct = solve(b, x);
@@ -185,6 +182,44 @@ protected:
         report.converged = true;
         report.seconds = clock.seconds();
         return report;
+    }
+
+    // Preconditioned conjugate gradients (Hestenes & Stiefel 1952) with apply_ and the kept
+    // factor, from x, until |b - A x| <= tolerance |b| by the recursive residual; returns the
+    // iterations.
+    int preconditionedCG(const Eigen::VectorXd& b, Eigen::VectorXd& x, double bNorm, int maxIterations)
+    {
+        const Eigen::Index n = b.size();
+        if (x.size() != n) x.setZero(n);
+        apply_(x, product_);
+        residual_ = b - product_;
+        const double target = settings_.tolerance * bNorm;
+        if (residual_.norm() <= target) return 0;
+        search_ = factorisation_.solve(residual_);
+        double rz = residual_.dot(search_);
+        int iteration = 0;
+        while (iteration < maxIterations) {
+            ++iteration;
+            apply_(search_, product_);
+            const double curvature = search_.dot(product_);
+            if (!(curvature > 0)) break;  // not positive definite along the search: give up
+            const double step = rz / curvature;
+            x += step * search_;
+            residual_ -= step * product_;
+            if (residual_.norm() <= target) break;
+            preconditioned_ = factorisation_.solve(residual_);
+            const double rzNext = residual_.dot(preconditioned_);
+            search_ = preconditioned_ + (rzNext / rz) * search_;
+            rz = rzNext;
+        }
+        return iteration;
+    }
+
+    void keepFactor(Operator apply, std::function<const SparseMatrix&()> assemble)
+    {
+        apply_ = std::move(apply);
+        assemble_ = std::move(assemble);
+        ++reuses_;
     }
 
     virtual void factorise(const SparseMatrix& A, const std::string& prefix) = 0;
@@ -202,7 +237,9 @@ private:
     double factorisationIterations_ = 0;  // the factorisation's cost in CG iterations
     double staleIterations_ = 0;          // CG iterations with the kept factor so far
     int lastStaleIterations_ = 0;         // of the last solve with the kept factor
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, KeptFactorPreconditioner<Factorisation>> cg_;
+    Operator apply_;                                  // the kept-factor solves' A
+    std::function<const SparseMatrix&()> assemble_;   // forms A for a fallback factorisation
+    Eigen::VectorXd residual_, search_, product_, preconditioned_;  // CG's vectors
     std::uint64_t patternHash_ = 0;
     double computeSeconds_ = 0;
     Eigen::VectorXd residualWork_;

@@ -100,16 +100,24 @@ detail::SolveStart detail::startSolve(const std::string& systemName, const std::
                                       double computeSeconds, const SparseMatrix* A, const Eigen::VectorXd& b,
                                       Eigen::VectorXd& x)
 {
+    if (A == nullptr)
+        throw Error(diagnosisPrefix(systemName, method) + "solve() called before a successful compute()");
+    return startSolve(systemName, method, computeSeconds, A->rows(), b, x);
+}
+
+detail::SolveStart detail::startSolve(const std::string& systemName, const std::string& method,
+                                      double computeSeconds, Eigen::Index rows, const Eigen::VectorXd& b,
+                                      Eigen::VectorXd& x)
+{
     SolveStart start;
     start.report.system = systemName;
     start.report.method = method;
     start.report.computeSeconds = computeSeconds;
     start.prefix = diagnosisPrefix(systemName, method);
-    if (A == nullptr) throw Error(start.prefix + "solve() called before a successful compute()");
-    checkVector(b, A->rows(), "right-hand side", start.prefix);
+    checkVector(b, rows, "right-hand side", start.prefix);
     start.bNorm = b.norm();
     if (start.bNorm == 0) {
-        x.setZero(A->rows());
+        x.setZero(rows);
         start.report.converged = true;
         start.done = true;
     }
@@ -184,6 +192,11 @@ LinearSolver::LinearSolver(std::string systemName, LinearSolverSettings settings
 }
 
 LinearSolver::~LinearSolver() = default;
+
+void LinearSolver::computeOperator(Eigen::Index, Operator, std::function<const SparseMatrix&()> assemble)
+{
+    compute(assemble(), true);
+}
 
 std::string LinearSolver::method() const
 {

@@ -6,6 +6,7 @@
 // the log, and a solve that does not converge throws spherule::Error with a diagnosis.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -84,6 +85,16 @@ public:
     // share one factorisation. b = 0 gives x = 0. Throws spherule::Error with the method,
     // iterations, residual reached and tolerance if the tolerance is not met.
     virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+
+    // y = A x: a system's matrix as an operator, for a solver that keeps a factor.
+    using Operator = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& y)>;
+    // Whether compute() for a matrix of `rows` rows would solve with a factor it keeps (CHOLMOD
+    // with reusePreconditioner) rather than factorise: the caller may then skip forming A.
+    virtual bool keepsFactorFor(Eigen::Index rows) const { return false; }
+    // compute() with A given as `apply` (for a solver that keepsFactorFor(rows)); `assemble`
+    // forms A should the kept factor fail. Both must stay valid until the next compute().
+    // By default: compute(assemble(), true).
+    virtual void computeOperator(Eigen::Index rows, Operator apply, std::function<const SparseMatrix&()> assemble);
 
     const std::string& systemName() const { return systemName_; }
     const LinearSolverSettings& settings() const { return settings_; }

@@ -47,6 +47,8 @@ struct SolveStart {
 };
 SolveStart startSolve(const std::string& systemName, const std::string& method, double computeSeconds,
                       const SparseMatrix* A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+SolveStart startSolve(const std::string& systemName, const std::string& method, double computeSeconds,
+                      Eigen::Index rows, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
 // Three significant digits, for residuals and times in diagnoses and log lines.
 std::string shortNumber(double value);

@@ -8,6 +8,13 @@ namespace spherule {
 template <int Dim>
 void ExactProjectionMatrix<Dim>::assemble(const SphOperands<Dim>& sph, std::size_t pinned, bool patternChanged)
 {
+    prepare(sph, pinned);
+    assembleMatrix(sph, patternChanged);
+}
+
+template <int Dim>
+void ExactProjectionMatrix<Dim>::prepare(const SphOperands<Dim>& sph, std::size_t pinned)
+{
     const auto& nl = sph.neighbours;
     const auto& m = sph.mass;
     const auto& rho = sph.density;
@@ -17,6 +24,7 @@ void ExactProjectionMatrix<Dim>::assemble(const SphOperands<Dim>& sph, std::size
     // the pinned particle's column is zero.
     diagonal_.resize(n);
     pairBlock_.resize(nl.pairs());
+    columnBlock_.resize(nl.pairs());
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         Vec<Dim> d = Vec<Dim>::Zero();
@@ -25,33 +33,76 @@ void ExactProjectionMatrix<Dim>::assemble(const SphOperands<Dim>& sph, std::size
             d += m[b] * correctedGradient(a, nl.gradW[q]);
             pairBlock_[q] = b == pinned ? Vec<Dim>::Zero()
                                         : Vec<Dim>(m[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
+            // G_ba, of column a, from a's own pair: -m_a/rho_a^2 L_a^T grad_a W_ab.
+            columnBlock_[q] = a == pinned ? Vec<Dim>::Zero()
+                                          : Vec<Dim>(-m[a] / (rho[a] * rho[a]) * correctedGradient(a, nl.gradW[q]));
         }
         diagonal_[a] = a == pinned ? Vec<Dim>::Zero() : Vec<Dim>(d / (rho[a] * rho[a]));
     }
     pinned_ = pinned;
+    // A's largest diagonal, A_bb = sum_a m_a |G_ab|^2 over the visits of column b.
+    double maxDiagonal = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxDiagonal)
+    for (std::size_t b = 0; b < n; ++b) {
+        double diagonal = 0;
+        visitColumn(sph, b, [&](std::size_t a, const Vec<Dim>& gab) { diagonal += m[a] * gab.squaredNorm(); });
+        maxDiagonal = std::max(maxDiagonal, diagonal);
+    }
+    maxDiagonal_ = maxDiagonal;
+}
+
+template <int Dim>
+void ExactProjectionMatrix<Dim>::assembleMatrix(const SphOperands<Dim>& sph, bool patternChanged)
+{
+    const std::size_t n = sph.neighbours.particles();
     assembleProduct(sph, patternChanged);
     // Checkerboard pressure modes have G p = 0 (they do not move anything): a relative
     // 1e-10 of the diagonal keeps the preconditioner's factorisation defined.
     const auto columns = static_cast<Eigen::Index>(n);
-    double maxDiagonal = 0;
-    for (Eigen::Index i = 0; i < columns; ++i) maxDiagonal = std::max(maxDiagonal, matrix_.coeff(i, i));
-    for (Eigen::Index i = 0; i < columns; ++i) matrix_.coeffRef(i, i) += 1e-10 * maxDiagonal;
-    const auto pin = static_cast<Eigen::Index>(pinned);
-    if (pinned < n) matrix_.coeffRef(pin, pin) = maxDiagonal;
+    for (Eigen::Index i = 0; i < columns; ++i) matrix_.coeffRef(i, i) += regularisation * maxDiagonal_;
+    const auto pin = static_cast<Eigen::Index>(pinned_);
+    if (pinned_ < n) matrix_.coeffRef(pin, pin) = maxDiagonal_;
+}
+
+// y = A p without A: g = G p (a gather over each particle's pairs), then y = G^T M g (a gather
+// over G's columns), with assembleMatrix()'s diagonal terms. Two sweeps over the pairs.
+template <int Dim>
+void ExactProjectionMatrix<Dim>::apply(const SphOperands<Dim>& sph, const Eigen::VectorXd& p, Eigen::VectorXd& y)
+{
+    const auto& nl = sph.neighbours;
+    const auto& m = sph.mass;
+    const std::size_t n = nl.particles();
+    gradient_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        Vec<Dim> g = diagonal_[a] * p[static_cast<Eigen::Index>(a)];
+        for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) g += pairBlock_[q] * p[nl.neighbour[q]];
+        gradient_[a] = g;
+    }
+    y.resize(static_cast<Eigen::Index>(n));
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < n; ++c) {
+        const auto i = static_cast<Eigen::Index>(c);
+        if (c == pinned_) {
+            y[i] = maxDiagonal_ * p[i];
+            continue;
+        }
+        double sum = 0;
+        visitColumn(sph, c, [&](std::size_t a, const Vec<Dim>& gac) { sum += m[a] * gac.dot(gradient_[a]); });
+        y[i] = sum + regularisation * maxDiagonal_ * p[i];
+    }
 }
 
 // The visits of column b of G: (a, G_ab) for a = b, then each neighbour a of b, where
-// G_ab = m_b/rho_b^2 L_b^T grad_a W_ab = -m_b/rho_b^2 L_b^T grad_b W_ba from b's own pair list;
-// all zero for the pinned particle's column.
+// G_ab = m_b/rho_b^2 L_b^T grad_a W_ab = -m_b/rho_b^2 L_b^T grad_b W_ba, kept by prepare() with
+// b's own pairs (columnBlock_); all zero for the pinned particle's column.
 template <int Dim>
 template <class Visit>
 void ExactProjectionMatrix<Dim>::visitColumn(const SphOperands<Dim>& sph, std::size_t b, Visit&& visit) const
 {
     const auto& nl = sph.neighbours;
     visit(b, diagonal_[b]);
-    const double scale = b == pinned_ ? 0.0 : -sph.mass[b] / (sph.density[b] * sph.density[b]);
-    for (auto q = nl.offset[b]; q < nl.offset[b + 1]; ++q)
-        visit(static_cast<std::size_t>(nl.neighbour[q]), Vec<Dim>(scale * sph.kernelGradient(b, nl.gradW[q])));
+    for (auto q = nl.offset[b]; q < nl.offset[b + 1]; ++q) visit(static_cast<std::size_t>(nl.neighbour[q]), columnBlock_[q]);
 }
 
 // Column b of A (A is symmetric: the compressed columns are its rows): over the visits (a, G_ab)

@@ -23,6 +23,12 @@ public:
     // patternChanged: the neighbour list's pattern differs from the last call's (else the
     // two-neighbour pattern of A is kept and only its values are computed).
     void assemble(const SphOperands<Dim>& sph, std::size_t pinned, bool patternChanged = true);
+    // assemble() in two parts: G's blocks (one sweep over the pairs), then A from them (the Gram
+    // product). A solver that keeps a factor needs only the first and apply().
+    void prepare(const SphOperands<Dim>& sph, std::size_t pinned);
+    void assembleMatrix(const SphOperands<Dim>& sph, bool patternChanged);
+    // y = A p, equal to matrix() * p to round-off, from prepare()'s blocks without forming A.
+    void apply(const SphOperands<Dim>& sph, const Eigen::VectorXd& p, Eigen::VectorXd& y);
     // rhs = G^T M U / dt (U the N particle velocities), by a gather over the pairs.
     // Needs the G blocks of the last assemble() (the same neighbour list). The pinned
     // particle's entry is left to the caller.
@@ -39,7 +45,11 @@ private:
     template <class Visit>
     void visitColumn(const SphOperands<Dim>& sph, std::size_t b, Visit&& visit) const;
 
+    static constexpr double regularisation = 1e-10;  // of the largest diagonal, on every diagonal
     std::vector<Vec<Dim>> diagonal_, pairBlock_;  // G_aa = d_a; G_ac per pair (a -> c)
+    std::vector<Vec<Dim>> columnBlock_;           // G_ca per pair (a -> c): column a's blocks
+    std::vector<Vec<Dim>> gradient_;              // apply()'s G p
+    double maxDiagonal_ = 0;                      // A's largest diagonal before regularisation
     std::vector<int> columnCount_;
     bool patternBuilt_ = false;
     std::size_t pinned_ = 0;  // of the last assemble()

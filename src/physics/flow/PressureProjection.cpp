@@ -168,7 +168,12 @@ void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const st
 {
     const auto& V = sim.volume;
     const std::size_t n = U.size();
-    exactMatrix_.assemble(operands(sim), pinned, patternChanged);
+    exactMatrix_.prepare(operands(sim), pinned);
+    exactPatternPending_ = exactPatternPending_ || patternChanged;
+    exactSim_ = &sim;
+    // A solver that keeps a factor needs A only as an operator: the Gram product is formed
+    // when it refactorises (SPEC.md 5, "Kept factor").
+    if (!solver_->keepsFactorFor(static_cast<Eigen::Index>(n))) formExactMatrix();
     exactMatrix_.rightHandSide(operands(sim), U, dt, rhs_);
     if (settings_.densityInvariance > 0)
         for (std::size_t a = 0; a < n; ++a) rhs_[static_cast<Eigen::Index>(a)] += V[a] * targetDivergence(sim, a, dt) / dt;
@@ -176,11 +181,28 @@ void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const st
 }
 
 template <int Dim>
+const SparseMatrix& PressureProjection<Dim>::formExactMatrix()
+{
+    exactMatrix_.assembleMatrix(operands(*exactSim_), exactPatternPending_);
+    exactPatternPending_ = false;
+    exactFormed_ = true;
+    return exactMatrix_.matrix();
+}
+
+template <int Dim>
 void PressureProjection<Dim>::solve(bool patternChanged)
 {
     Stopwatch watch;
-    solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_.matrix() : matrix_.matrix(),
-                     patternChanged);
+    if (settings_.projection == ProjectionScheme::exact && !exactFormed_) {
+        const auto n = static_cast<Eigen::Index>(exactSim_->particles.size());
+        solver_->computeOperator(
+            n, [this](const Eigen::VectorXd& x, Eigen::VectorXd& y) { exactMatrix_.apply(operands(*exactSim_), x, y); },
+            [this]() -> const SparseMatrix& { return formExactMatrix(); });
+    } else {
+        solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_.matrix() : matrix_.matrix(),
+                         patternChanged);  // the direct solvers' pattern hash catches a pattern formed late
+    }
+    exactFormed_ = false;
     computeSeconds_ += watch.seconds();
     watch.restart();
     report_ = solver_->solve(rhs_, x_);

@@ -88,6 +88,8 @@ private:
     void assembleExact(const Simulation<Dim>& sim, const std::vector<Vec<Dim>>& U, double dt, std::size_t pinned,
                        bool patternChanged);
     void solve(bool patternChanged);
+    // Forms this step's exact matrix G^T M G from the prepared blocks (the Gram product).
+    const SparseMatrix& formExactMatrix();
     double gaugeShift(const std::vector<double>& p, std::size_t pinned) const;
     void updatePressure(std::vector<double>& p, const std::vector<double>& mu, double shift);
     void correctVelocity(const Simulation<Dim>& sim, std::vector<Vec<Dim>>& U, const std::vector<double>& p, double dt,
@@ -110,6 +112,11 @@ private:
     SolveReport report_;
     bool closed_ = false;
     std::size_t lastPinned_ = 0;
+    // The neighbour pattern changed on a step whose exact matrix was not formed (a kept
+    // factor solved it as an operator): the next formed matrix rebuilds its pattern.
+    bool exactPatternPending_ = false;
+    const Simulation<Dim>* exactSim_ = nullptr;  // the operator's operands, for this step's solve
+    bool exactFormed_ = false;                   // this step's exact matrix was formed
     double maxDivergence_ = 0;
     double assemblySeconds_ = 0, computeSeconds_ = 0, solveSeconds_ = 0, correctSeconds_ = 0;
     long long solves_ = 0, iterations_ = 0;

@@ -69,5 +69,29 @@ TEST(ExactProjectionMatrix, ThePinnedParticleKeepsOnlyItsDiagonal)
     EXPECT_GT(A.coeff(pin, pin), 0.0);
 }
 
+// The matrix-free product (a kept CHOLMOD factor solves with it) equals the formed matrix's,
+// pinned particle and regularisation included, on a jittered lattice with the correction.
+TEST(ExactProjectionMatrix, ApplyEqualsTheFormedMatrixTimesTheVector)
+{
+    OperatorLattice lattice(0.2);
+    const std::size_t n = lattice.x.size();
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Eigen::VectorXd p(static_cast<Eigen::Index>(n));
+    for (Eigen::Index i = 0; i < p.size(); ++i) p[i] = unit(gen);
+    for (const std::size_t pinned : {n, std::size_t{17}}) {
+        KernelGradient<2> gradient(true);
+        gradient.update(lattice.neighbours, lattice.volume);
+        const auto sph = lattice.operands(gradient);
+        ExactProjectionMatrix<2> exact;
+        exact.prepare(sph, pinned);
+        Eigen::VectorXd y;
+        exact.apply(sph, p, y);
+        exact.assembleMatrix(sph, true);
+        const Eigen::VectorXd formed = exact.matrix() * p;
+        EXPECT_LT((y - formed).norm(), 1e-12 * formed.norm()) << "pinned " << pinned;
+    }
+}
+
 }  // namespace
 }  // namespace spherule
