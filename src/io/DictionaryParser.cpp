@@ -24,6 +24,15 @@ const DictionaryEntry* Dictionary::Impl::find(std::string_view key) const
 }
 
 namespace {
+
+// "$name", the name cut for messages; appended piecewise (GCC 12 raises a false -Wrestrict on
+// "$" + std::string).
+std::string macroLabel(const std::string& name)
+{
+    std::string label = "$";
+    label += abbreviate(name);
+    return label;
+}
 bool isEditable(int fileIndex, const std::string& origin) { return fileIndex == 0 && origin.empty(); }
 }  // namespace
 
@@ -332,7 +341,7 @@ std::string describe(const RawToken& t)
 {
     switch (t.kind) {
     case RawToken::Kind::string: return "\"" + t.text + "\"";
-    case RawToken::Kind::macro: return "$" + abbreviate(t.text);
+    case RawToken::Kind::macro: return macroLabel(t.text);
     case RawToken::Kind::end: return "the end of the file";
     default: return t.text;
     }
@@ -604,12 +613,12 @@ private:
                         throw missingSemicolon();
                     }
                     if (haveValue || !stack.empty() || !following.is(';'))
-                        throw Error(where, path, "$" + abbreviate(t.text) + " is a dictionary: it can only be the whole value (keyword $" +
+                        throw Error(where, path, macroLabel(t.text) + " is a dictionary: it can only be the whole value (keyword $" +
                                                      t.text + ";)");
                     lexer.next();  // the ';'
                     e.dict = *m.dict;
                     rebase(*e.dict, path);
-                    markOrigin(*e.dict, "$" + abbreviate(t.text));
+                    markOrigin(*e.dict, macroLabel(t.text));
                     e.valueBegin = t.begin;
                     e.valueEnd = t.end;
                     e.dict->impl().where = e.where;
@@ -648,7 +657,7 @@ private:
                 name.remove_prefix(1);
                 --scope;
                 if (scope < 0)
-                    throw Error(lexer.at(t), path, "$" + abbreviate(t.text) + ": there is no enclosing dictionary that far up");
+                    throw Error(lexer.at(t), path, macroLabel(t.text) + ": there is no enclosing dictionary that far up");
             }
         }
         if (name.empty()) throw Error(lexer.at(t), path, "'$" + abbreviate(t.text) + "' names no entry");
@@ -678,10 +687,10 @@ private:
         const DictionaryEntry& m = lookupMacro(t, lexer, context);
         if (!m.dict)
             throw Error(lexer.at(t), context,
-                        "$" + abbreviate(t.text) + " is not a dictionary: only a dictionary macro can stand alone as an entry");
+                        macroLabel(t.text) + " is not a dictionary: only a dictionary macro can stand alone as an entry");
         Dictionary copy = *m.dict;  // the source may live in `dict` itself
         rebase(copy, dict.path);
-        markOrigin(copy, "$" + abbreviate(t.text));
+        markOrigin(copy, macroLabel(t.text));
         for (DictionaryEntry& e : copy.impl().entries) dict.add(std::move(e));
     }
 
