@@ -171,6 +171,8 @@ void PressureProjection<Dim>::assembleExact(const Simulation<Dim>& sim, const st
     exactMatrix_.prepare(operands(sim), pinned);
     exactPatternPending_ = exactPatternPending_ || patternChanged;
     exactSim_ = &sim;
+    // Not yet formed for this step (a kept factor's failed solve may have formed the last one's).
+    exactFormed_ = false;
     // A solver that keeps a factor needs A only as an operator: the Gram product is formed
     // when it refactorises (SPEC.md 5, "Kept factor").
     if (!solver_->keepsFactorFor(static_cast<Eigen::Index>(n))) formExactMatrix();
@@ -202,7 +204,6 @@ void PressureProjection<Dim>::solve(bool patternChanged)
         solver_->compute(settings_.projection == ProjectionScheme::exact ? exactMatrix_.matrix() : matrix_.matrix(),
                          patternChanged);  // the direct solvers' pattern hash catches a pattern formed late
     }
-    exactFormed_ = false;
     computeSeconds_ += watch.seconds();
     watch.restart();
     report_ = solver_->solve(rhs_, x_);
