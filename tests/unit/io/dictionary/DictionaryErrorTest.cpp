@@ -256,8 +256,13 @@ TEST(DictionaryErrors, ErrorHelperLocatesAtTheValueOrTheDictionary)
 TEST(DictionaryErrors, DeepNestingIsAnErrorNotACrash)
 {
     std::string doubling = "m0 (1 1);\n";
-    for (int i = 1; i <= 40; ++i)
-        doubling += "m" + std::to_string(i) + " ($m" + std::to_string(i - 1) + " $m" + std::to_string(i - 1) + ");\n";
+    for (int i = 1; i <= 40; ++i) {
+        // Appended piecewise: GCC 12 raises a false -Wrestrict on "m" + std::to_string(i).
+        const std::string previous = std::to_string(i - 1);
+        doubling += 'm';
+        doubling += std::to_string(i);
+        doubling += " ($m" + previous + " $m" + previous + ");\n";
+    }
     EXPECT_EQ(parseError(doubling), "f:17:11: m16: value too large after expanding $m15");
     EXPECT_EQ(parseError("a " + std::string(100000, '(')), "f:1:1003: a: lists nested too deeply");
     std::string dicts;
