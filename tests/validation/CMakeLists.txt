@@ -130,6 +130,9 @@ spherule_python_test(surfaceViscousRelaxation surfaceTension/test_viscous_relaxa
 # R/dx 20 and n = 3 converging from R/dx 10. Measured (pair force, H = 8 dx): 0.977 / 0.976 / 0.918 /
 # 0.859 for n = 2..5 at R/dx 20, 0.974 / 0.896 / 0.721 / 0.609 at R/dx 10. ~1 min.
 spherule_python_test(surfaceCapillaryModes surfaceTension/test_capillary_modes.py validation)
+# S5 (3D): l = 2, 3 within 5% at R/dx 12 (h = dx, H = 6 dx, viscousIsotropy on): measured 1.0022 / 0.9678
+# (l = 4 0.933, not asserted). Two 7268-particle runs, 605 s on one core (quiet machine).
+spherule_python_test(surfaceCapillaryModes3D surfaceTension/test_capillary_modes_3d.py long)
 # F4 on the S3 disc (R/dx 10, t = 0-0.3, explicit viscosity): factor 1 right, the largest stable
 # timeStep.viscous by bisection in [1, 4], every run right or stopped (no silent failure), 1.5x the
 # first unstable factor stopped with a diagnosis naming timeStep.viscous (the energy check of the
