@@ -25,12 +25,6 @@ namespace {
 // two recover the round-off lost on an ill-conditioned matrix.
 constexpr int maxRefinementSteps = 2;
 
-// A kept factor is dropped at the next compute() once its last CG solve cost more than the
-// average step since the factorisation (the factorisation's flops, counted as CG iterations,
-// plus the iterations so far, over the solves): the rule that minimises the mean cost per step
-// while the iterations grow. Counted in iterations, not seconds, so that results do not depend
-// on the machine's load.
-
 // FNV-1a over the pattern arrays: catches a broken patternChanged = false promise, which
 // would otherwise factorise with a stale symbolic analysis.
 std::uint64_t patternHash(const SparseMatrix& A)
@@ -73,7 +67,8 @@ public:
         matrix_ = nullptr;  // no solve with a stale factor after a failed compute()
         checkMatrix(A, prefix);
         if (keepsFactorFor(A.rows())) {
-            keepFactor([&A](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = A * x; }, [&A]() -> const SparseMatrix& { return A; });
+            keepFactor([&A](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = A * x; },
+                       [&A]() -> const SparseMatrix& { return A; });
             matrix_ = &A;
             computeSeconds_ = clock.seconds();
             return;
@@ -98,6 +93,11 @@ public:
         computeSeconds_ = clock.seconds();
     }
 
+    // A kept factor is dropped at the next compute() once its last CG solve cost more than the
+    // average step since the factorisation (the factorisation's flops, counted as CG iterations,
+    // plus the iterations so far, over the solves): the rule that minimises the mean cost per
+    // step while the iterations grow. Counted in iterations, not seconds, so that results do not
+    // depend on the machine's load.
     bool keepsFactorFor(Eigen::Index rows) const final
     {
         const double averageCost = (factorisationIterations_ + staleIterations_) / (reuses_ + 1);

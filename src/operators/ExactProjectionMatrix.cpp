@@ -30,12 +30,12 @@ void ExactProjectionMatrix<Dim>::prepare(const SphOperands<Dim>& sph, std::size_
         Vec<Dim> d = Vec<Dim>::Zero();
         for (auto q = nl.offset[a]; q < nl.offset[a + 1]; ++q) {
             const auto b = static_cast<std::size_t>(nl.neighbour[q]);
-            d += m[b] * correctedGradient(a, nl.gradW[q]);
+            const Vec<Dim> gradientA = correctedGradient(a, nl.gradW[q]);  // L_a^T grad_a W_ab
+            d += m[b] * gradientA;
             pairBlock_[q] = b == pinned ? Vec<Dim>::Zero()
                                         : Vec<Dim>(m[b] / (rho[b] * rho[b]) * correctedGradient(b, nl.gradW[q]));
             // G_ba, of column a, from a's own pair: -m_a/rho_a^2 L_a^T grad_a W_ab.
-            columnBlock_[q] = a == pinned ? Vec<Dim>::Zero()
-                                          : Vec<Dim>(-m[a] / (rho[a] * rho[a]) * correctedGradient(a, nl.gradW[q]));
+            columnBlock_[q] = a == pinned ? Vec<Dim>::Zero() : Vec<Dim>(-m[a] / (rho[a] * rho[a]) * gradientA);
         }
         diagonal_[a] = a == pinned ? Vec<Dim>::Zero() : Vec<Dim>(d / (rho[a] * rho[a]));
     }
@@ -102,7 +102,8 @@ void ExactProjectionMatrix<Dim>::visitColumn(const SphOperands<Dim>& sph, std::s
 {
     const auto& nl = sph.neighbours;
     visit(b, diagonal_[b]);
-    for (auto q = nl.offset[b]; q < nl.offset[b + 1]; ++q) visit(static_cast<std::size_t>(nl.neighbour[q]), columnBlock_[q]);
+    for (auto q = nl.offset[b]; q < nl.offset[b + 1]; ++q)
+        visit(static_cast<std::size_t>(nl.neighbour[q]), columnBlock_[q]);
 }
 
 // Column b of A (A is symmetric: the compressed columns are its rows): over the visits (a, G_ab)

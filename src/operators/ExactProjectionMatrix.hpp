@@ -17,9 +17,9 @@ namespace spherule {
 template <int Dim>
 class ExactProjectionMatrix {
 public:
-    // A = G^T M G with G's column of the pinned particle left out (pinned >= N: none). Checkerboard pressure modes have G p = 0: a relative 1e-10 of A's largest
-    // diagonal is added to its diagonal, and the pinned row and column keep only that
-    // largest diagonal.
+    // A = G^T M G with G's column of the pinned particle left out (pinned >= N: none).
+    // Checkerboard pressure modes have G p = 0: a relative 1e-10 of A's largest diagonal is
+    // added to its diagonal, and the pinned row and column keep only that largest diagonal.
     // patternChanged: the neighbour list's pattern differs from the last call's (else the
     // two-neighbour pattern of A is kept and only its values are computed).
     void assemble(const SphOperands<Dim>& sph, std::size_t pinned, bool patternChanged = true);
@@ -30,7 +30,7 @@ public:
     // y = A p, equal to matrix() * p to round-off, from prepare()'s blocks without forming A.
     void apply(const SphOperands<Dim>& sph, const Eigen::VectorXd& p, Eigen::VectorXd& y);
     // rhs = G^T M U / dt (U the N particle velocities), by a gather over the pairs.
-    // Needs the G blocks of the last assemble() (the same neighbour list). The pinned
+    // Needs the G blocks of the last prepare() (the same neighbour list). The pinned
     // particle's entry is left to the caller.
     void rightHandSide(const SphOperands<Dim>& sph, const std::vector<Vec<Dim>>& U, double dt, Eigen::VectorXd& rhs) const;
 
