@@ -500,14 +500,9 @@ void checkAppendedBlocks(vtkXMLDataElement* root, const fs::path& file, long lon
 // NumberOfPoints was edited would run with part of its particles: every point array must hold
 // exactly NumberOfPoints x NumberOfComponents values, not one more or fewer. VTK's own parser
 // reads the word just past that count and the last one within it, whatever the encoding.
-void checkArrayLengths(const fs::path& file)
+// `parser` has parsed `file` from a stream still open (checkHeader's).
+void checkArrayLengths(const fs::path& file, vtkXMLDataParser* parser, VtkMessages* messages)
 {
-    std::ifstream stream(file, std::ios::binary);
-    vtkNew<VtkMessages> messages;
-    vtkNew<vtkXMLDataParser> parser;
-    messages->observe(parser);
-    parser->SetStream(&stream);
-    if (!parser->Parse() || messages->any()) throw fileError(file, "cannot read VTK file: " + messages->first());
     vtkXMLDataElement* root = parser->GetRootElement();
     if (const char* compressor = root->GetAttribute("compressor")) {
         if (std::strcmp(compressor, "vtkZLibDataCompressor") != 0) return;  // VTK's reader judges others
@@ -558,10 +553,13 @@ void checkArrayLengths(const fs::path& file)
 
 void checkHeader(const fs::path& file)
 {
+    // A stream, not a file name: the parser then keeps it open for checkArrayLengths' reads.
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) throw fileError(file, "cannot read VTK file: cannot open it");
     vtkNew<VtkMessages> messages;
     vtkNew<vtkXMLDataParser> parser;
     messages->observe(parser);
-    parser->SetFileName(file.c_str());
+    parser->SetStream(&stream);
     if (!parser->Parse() || messages->any()) throw fileError(file, "cannot read VTK file: " + messages->first());
     vtkXMLDataElement* root = parser->GetRootElement();
     const char* type = root ? root->GetAttribute("type") : nullptr;
@@ -591,7 +589,7 @@ void checkHeader(const fs::path& file)
             if (parseInteger(points->GetNestedElement(i)->GetAttribute("NumberOfComponents")).value_or(1) != 3)
                 throw fileError(file, "corrupt header: points do not have 3 components");
     checkAppendedBlocks(root, file, bytes);
-    checkArrayLengths(file);
+    checkArrayLengths(file, parser, messages);
 }
 
 }  // namespace
