@@ -189,25 +189,26 @@ BodyShape<Dim> measureMode(double radiusByDx, int n, double epsilon)
     return measure.measure(x, volume, selected, false).at(0);
 }
 
+// Every mode of a body shaped by mode n alone at R/dx `resolution`: mode n measures epsilon
+// within `own` (relative), every other below `other` epsilon.
+template <int Dim>
+void expectOnlyMode(int resolution, int n, double epsilon, double own, double other)
+{
+    const auto s = measureMode<Dim>(resolution, n, epsilon);
+    for (int k = 0; k < BodyShape<Dim>::modeCount; ++k) {
+        const int mode = BodyShape<Dim>::firstMode + k;
+        if (mode == n)
+            EXPECT_NEAR(s.modes[k], epsilon, own * epsilon) << Dim << "D n " << n;
+        else
+            EXPECT_LT(s.modes[k], other * epsilon) << Dim << "D n " << n << " mode " << mode;
+    }
+}
+
 TEST(Shape, SurfaceModeAmplitudesFromMassMultipoles)
 {
     const double epsilon = 0.03;
-    for (int n = 2; n <= 5; ++n) {
-        const auto s = measureMode<2>(30, n, epsilon);
-        for (int k = 0; k < BodyShape<2>::modeCount; ++k) {
-            const int mode = BodyShape<2>::firstMode + k;
-            if (mode == n) EXPECT_NEAR(s.modes[k], epsilon, 0.08 * epsilon) << "2D n " << n;
-            else EXPECT_LT(s.modes[k], 0.15 * epsilon) << "2D n " << n << " mode " << mode;
-        }
-    }
-    for (int n = 2; n <= 4; ++n) {
-        const auto s = measureMode<3>(12, n, epsilon);
-        for (int k = 0; k < BodyShape<3>::modeCount; ++k) {
-            const int mode = BodyShape<3>::firstMode + k;
-            if (mode == n) EXPECT_NEAR(s.modes[k], epsilon, 0.12 * epsilon) << "3D n " << n;
-            else EXPECT_LT(s.modes[k], 0.25 * epsilon) << "3D n " << n << " mode " << mode;
-        }
-    }
+    for (int n = 2; n <= 5; ++n) expectOnlyMode<2>(30, n, epsilon, 0.08, 0.15);
+    for (int n = 2; n <= 4; ++n) expectOnlyMode<3>(12, n, epsilon, 0.12, 0.25);
     // Rotation invariance in 3D: the n = 2 mode about the x axis measures as about z (the same
     // lattice, so the two bodies are images under x <-> z: equal to round-off).
     const double dx = 1.0 / 12, extent = 1 + epsilon + 4 * dx;
