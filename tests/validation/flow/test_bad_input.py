@@ -2,7 +2,8 @@
 """Bad solid-motion and flow-option input (CASES.md flow row, SPEC.md 5, 7) on tutorials/flow/spinningGrain at a
 coarse spacing. Errors: one located line `FILE:LINE[:COL]: ENTRY: message`, exit status 1,
 nothing written by spherule: an unknown solidMotion name (the valid one suggested), and
-solidMotion viscous with solid.mu <= liquid.mu. Warning, not error: solidMotion viscous with
+solidMotion viscous with solid.mu <= liquid.mu, viscousIsotropy with the laplacian viscous
+operator (it corrects the momentumConserving one). Warning, not error: solidMotion viscous with
 solid.mu below 1e3 liquid.mu gives a located `Warning:` line, exit 0, and the run reaches its
 end time."""
 import os
@@ -45,6 +46,8 @@ def main():
          r"^constant/physicsProperties:\d+(:\d+)?: flow\.densityInvariance: must lie in \[0, 1\]"),
         ("artificialStress -0.2", [(PHYSICS, "flow.artificialStress", "-0.2")],
          r"^constant/physicsProperties:\d+(:\d+)?: flow\.artificialStress: must lie in \[0, 1\]"),
+        ("isotropy, laplacian", [(PHYSICS, "flow.viscousOperator", "laplacian"), (PHYSICS, "flow.viscousIsotropy", "on")],
+         r"^constant/physicsProperties:\d+(:\d+)?: flow\.viscousIsotropy: corrects the momentumConserving operator"),
     ]
     for label, settings, pattern in errors:
         prepare(settings)
